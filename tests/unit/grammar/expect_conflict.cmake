@@ -1,0 +1,15 @@
+execute_process(COMMAND ${TOOL} ${GRAMMAR} --emit-header ${CMAKE_CURRENT_BINARY_DIR}/never.h
+                RESULT_VARIABLE status ERROR_VARIABLE err OUTPUT_QUIET)
+if(status EQUAL 0)
+  message(FATAL_ERROR "rcl-grammar accepted a grammar with an LL(1) conflict")
+endif()
+foreach(needle "conflict in rule 'stmt'" "on token IDENT" "stmt : IDENT '=' NUMBER ';'"
+               "stmt : IDENT '(' ')' ';'")
+  string(FIND "${err}" "${needle}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "rcl-grammar's message lacks \"${needle}\":\n${err}")
+  endif()
+endforeach()
+if(EXISTS ${CMAKE_CURRENT_BINARY_DIR}/never.h)
+  message(FATAL_ERROR "rcl-grammar wrote a table for a grammar it rejected")
+endif()
