@@ -1,0 +1,46 @@
+cmake_minimum_required(VERSION 3.25)
+project(rcl VERSION 0.1.0 LANGUAGES CXX)
+
+# rcl: compiler, runtime verifier and language server for the Robot Control Language.
+# Layout and dependency direction are described in docs/ARCHITECTURE.md.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(RCL_BUILD_TESTS "Build the test suite" ON)
+option(RCL_BUILD_BENCHMARKS "Build the Google Benchmark performance suite" ON)
+option(RCL_BUILD_VERIFIER "Build the runtime verifier (needs FCL, OMPL, OctoMap, urdfdom)" ON)
+option(RCL_BUILD_LSP "Build the language server" ON)
+option(RCL_SANITIZE "Build with the given sanitizers, e.g. address,undefined" "")
+
+if(RCL_SANITIZE)
+  add_compile_options(-fsanitize=${RCL_SANITIZE} -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${RCL_SANITIZE})
+endif()
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+set(RCL_VERSION_STRING ${PROJECT_VERSION})
+set(RCL_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)
+
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(compiler)
+if(RCL_BUILD_VERIFIER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/verifier/CMakeLists.txt)
+  add_subdirectory(verifier)
+endif()
+if(RCL_BUILD_LSP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lsp/CMakeLists.txt)
+  add_subdirectory(lsp)
+endif()
+
+if(RCL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,71 @@
+# The compiler: source text, diagnostics, grammar data, lexer, parser (and later semantic
+# analysis, CFG and code generation). Nothing here depends on verifier/ or lsp/.
+
+# --- source text and diagnostics -------------------------------------------------------------
+add_library(rcl_source STATIC source/source_text.cpp)
+target_include_directories(rcl_source PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(diagnostics)
+
+# --- grammar data: the command table and the LL(1) grammar tool ------------------------------
+# The built-in command table is grammar/commands.yaml, embedded as a string.
+set(RCL_COMMANDS_YAML ${PROJECT_SOURCE_DIR}/grammar/commands.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${RCL_COMMANDS_YAML})
+file(READ ${RCL_COMMANDS_YAML} RCL_COMMANDS_YAML_TEXT)
+configure_file(grammar/builtin_commands.cpp.in ${RCL_GENERATED_DIR}/builtin_commands.cpp @ONLY)
+
+add_library(rcl_grammar STATIC
+  grammar/command_table.cpp
+  support/spelling.cpp
+  ${RCL_GENERATED_DIR}/builtin_commands.cpp
+  lexer/token.cpp)
+target_include_directories(rcl_grammar PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rcl_grammar PUBLIC rcl_source PRIVATE yaml-cpp)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lexer/lexer.cpp)
+  add_subdirectory(lexer)
+endif()
+
+# The LL(1) grammar machinery, and the tool that turns grammar/rcl.grammar into the parser's
+# table at build time (a conflict stops the build with a message naming both productions).
+add_library(rcl_grammar_analysis STATIC grammar/grammar_reader.cpp grammar/ll1.cpp)
+target_include_directories(rcl_grammar_analysis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_executable(rcl-grammar grammar/grammar_tool.cpp lexer/token.cpp)
+target_link_libraries(rcl-grammar PRIVATE rcl_grammar_analysis rcl_source)
+
+set(RCL_GRAMMAR_FILE ${PROJECT_SOURCE_DIR}/grammar/rcl.grammar)
+set(RCL_LL1_HEADER ${RCL_GENERATED_DIR}/parser/ll1_tables.h)
+add_custom_command(
+  OUTPUT ${RCL_LL1_HEADER}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${RCL_GENERATED_DIR}/parser
+  COMMAND rcl-grammar ${RCL_GRAMMAR_FILE} --emit-header ${RCL_LL1_HEADER}
+  DEPENDS rcl-grammar ${RCL_GRAMMAR_FILE}
+  COMMENT "Checking grammar/rcl.grammar is LL(1) and generating the parser table"
+  VERBATIM)
+add_custom_target(rcl_ll1_tables DEPENDS ${RCL_LL1_HEADER})
+
+# --- parser ----------------------------------------------------------------------------------
+add_library(rcl_parser STATIC
+  parser/ast.cpp
+  parser/parser.cpp
+  parser/syntax_errors.cpp
+  parser/tree_builder.cpp)
+add_dependencies(rcl_parser rcl_ll1_tables)
+target_include_directories(rcl_parser PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${CMAKE_BINARY_DIR})
+target_link_libraries(rcl_parser PUBLIC rcl_lexer rcl_grammar rcl_diagnostics)
+
+# --- the pipeline every tool starts from -----------------------------------------------------
+add_library(rcl_compiler STATIC pipeline/compilation.cpp)
+target_include_directories(rcl_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rcl_compiler PUBLIC rcl_parser rcl_diagnostics)
+
+# --- rclc ------------------------------------------------------------------------------------
+# CLI11 is expensive to compile (~7 s per file): only main.cpp and the subcommand files see it.
+add_executable(rclc
+  driver/main.cpp
+  driver/check_command.cpp
+  driver/source_input.cpp)
+target_include_directories(rclc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(rclc PRIVATE RCL_VERSION="${RCL_VERSION_STRING}")
+target_link_libraries(rclc PRIVATE rcl_compiler rcl_diagnostics CLI11::CLI11)

@@ -1,0 +1,102 @@
+// rclc check [--format human|json|sarif|llm] FILE... : the compiler's diagnostics.
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+
+#include "diagnostics/render.h"
+#include "driver/commands.h"
+#include "driver/source_input.h"
+#include "pipeline/compilation.h"
+
+namespace rcl::driver {
+
+namespace {
+
+struct CheckOptions {
+  std::vector<std::string> files;
+  std::string format = "human";
+  std::string color = "auto";
+  bool noWarnings = false;
+};
+
+bool useColor(const std::string& mode) {
+  if (mode == "always") {
+    return true;
+  }
+  if (mode == "never") {
+    return false;
+  }
+  const char* noColor = std::getenv("NO_COLOR");
+  return ::isatty(STDOUT_FILENO) && (noColor == nullptr || *noColor == '\0');
+}
+
+int runCheck(const CheckOptions& options) {
+  std::vector<std::unique_ptr<Compilation>> compilations;
+  bool ioError = false;
+  for (const std::string& path : options.files) {
+    InputError error;
+    auto source = readSource(path, error);
+    if (!source) {
+      std::cerr << "rclc: " << error.message << "\n";
+      ioError = true;
+      continue;
+    }
+    CompileOptions compileOptions;
+    compileOptions.warnings = !options.noWarnings;
+    compilations.push_back(std::make_unique<Compilation>(std::move(*source), compileOptions));
+  }
+  std::vector<FileDiagnostics> files;
+  bool errors = false;
+  for (const auto& c : compilations) {
+    files.push_back({c->source(), c->diagnostics(), c->omitted()});
+    errors |= c->hasErrors();
+  }
+  if (options.format == "json") {
+    std::cout << renderJsonFiles(files);
+  } else if (options.format == "sarif") {
+    SarifOptions sarif;
+    sarif.toolVersion = RCL_VERSION;
+    std::cout << renderSarif(files, sarif);
+  } else if (options.format == "llm") {
+    for (const auto& f : files) {
+      if (files.size() > 1) {
+        std::cout << "File " << f.source.path() << ":\n";
+      }
+      std::cout << renderLlmFeedback(f);
+    }
+  } else {
+    HumanRenderOptions human;
+    human.color = useColor(options.color);
+    std::cout << renderHumanFiles(files, human);
+  }
+  std::cout.flush();
+  if (ioError) {
+    return 2;
+  }
+  return errors ? 1 : 0;
+}
+
+} // namespace
+
+Runner addCheckCommand(CLI::App& app) {
+  auto options = std::make_shared<CheckOptions>();
+  CLI::App* check = app.add_subcommand(
+      "check", "Check RCL programs (lexical, syntactic and semantic analysis) and print the "
+               "diagnostics");
+  check->add_option("files", options->files, "RCL files to check ('-' reads standard input)")
+      ->required();
+  check->add_option("--format,-f", options->format, "Output format")
+      ->check(CLI::IsMember({"human", "json", "sarif", "llm"}))
+      ->capture_default_str();
+  check->add_option("--color", options->color, "Colour the human output")
+      ->check(CLI::IsMember({"auto", "always", "never"}))
+      ->capture_default_str();
+  check->add_flag("--no-warnings", options->noWarnings, "Report errors only");
+  check->footer("Exit status: 0 no errors, 1 errors reported, 2 usage or I/O error.");
+  return [check, options]() { return check->parsed() ? runCheck(*options) : -1; };
+}
+
+} // namespace rcl::driver

@@ -1,0 +1,19 @@
+#pragma once
+// The subcommands of rclc. Each registers its options on the CLI11 app and runs; main.cpp only
+// wires them together.
+
+#include <functional>
+
+namespace CLI {
+class App;
+}
+
+namespace rcl::driver {
+
+/// Adds a subcommand to `app`; the returned function runs it once parsing succeeded and gives
+/// the exit status.
+using Runner = std::function<int()>;
+
+Runner addCheckCommand(CLI::App& app);
+
+} // namespace rcl::driver

@@ -1,0 +1,112 @@
+#pragma once
+// The RCL syntax tree. Every node keeps its source range; nodes live in an arena owned by the
+// SyntaxTree, so building and dropping a tree of a 100k-line program is cheap.
+//
+// The tree is "lossless enough": punctuation is not kept, but every node's range covers exactly
+// the text it came from, and a node built across a syntax or lexical error is flagged so later
+// phases can skip it without reporting the same mistake twice (spec section 6, "Phases").
+
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "source/source_text.h"
+
+namespace rcl {
+
+enum class NodeKind : uint8_t {
+  // Statements
+  Program,  // children: statements
+  Block,    // children: statements
+  Assign,   // children: [Name target, value]
+  Command,  // command index; children: arguments
+  Break,
+  Continue,
+  Pass,
+  If,       // children: [cond, block]* then [else block] when hasElse
+  While,    // children: [cond, block]
+  For,      // children: [Name variable, iterable, block]
+  // Expressions
+  Number,   // number
+  String,   // text (decoded)
+  Bool,     // boolean
+  Name,     // text
+  Tuple,    // children: elements (two or more)
+  List,     // children: elements
+  Unary,    // op; children: [operand]
+  Binary,   // op; children: [lhs, rhs] (arithmetic, comparison, and/or)
+  Index,    // children: [base, index]
+  Query,    // command index; children: arguments (get_objects, get_position, query_user)
+  Error,    // something that could not be parsed; already reported
+};
+
+enum class Op : uint8_t {
+  None,
+  Add, Sub, Mul, Div, Mod,
+  Eq, Ne, Lt, Le, Gt, Ge, In, NotIn,
+  And, Or,
+  Neg, Plus, Not,
+};
+
+std::string_view toString(NodeKind kind);
+/// The operator as written in RCL: "+", "not in", "and".
+std::string_view toString(Op op);
+
+enum NodeFlags : uint8_t {
+  /// The node holds a lexical or syntax error (already reported). Later phases skip it.
+  NodeHasError = 1 << 0,
+  /// An If whose last child is the else block.
+  NodeHasElse = 1 << 1,
+  /// The expression was written in parentheses: `forward(10, 5)` passes one tuple.
+  NodeParenthesized = 1 << 2,
+};
+
+struct Node {
+  NodeKind kind = NodeKind::Error;
+  Op op = Op::None;
+  uint8_t flags = 0;
+  uint16_t command = 0; // Command / Query: index into the CommandTable
+  TextRange range;
+  double number = 0;    // Number; Bool: 0 or 1
+  std::string_view text; // Name: the identifier; String: the decoded value
+  std::span<Node*> children;
+
+  bool hasError() const { return (flags & NodeHasError) != 0; }
+  bool hasElse() const { return (flags & NodeHasElse) != 0; }
+  bool isStatement() const { return kind <= NodeKind::For; }
+  Node* child(size_t i) const { return i < children.size() ? children[i] : nullptr; }
+};
+
+/// Owns the nodes of one parse. Move-only; node pointers stay valid while it lives.
+class SyntaxTree {
+public:
+  SyntaxTree();
+  SyntaxTree(SyntaxTree&&) noexcept;
+  SyntaxTree& operator=(SyntaxTree&&) noexcept;
+  ~SyntaxTree();
+
+  const Node* root() const { return root_; }
+  Node* root() { return root_; }
+  void setRoot(Node* root) { root_ = root; }
+
+  Node* newNode(NodeKind kind, TextRange range);
+  std::span<Node*> newChildren(size_t count);
+  /// Keeps a decoded string alive as long as the tree.
+  std::string_view keep(std::string text);
+  size_t nodeCount() const { return nodeCount_; }
+
+private:
+  struct Arena;
+  std::unique_ptr<Arena> arena_;
+  Node* root_ = nullptr;
+  size_t nodeCount_ = 0;
+};
+
+/// An indented, one-node-per-line rendering for tests and `rclc parse --dump`.
+std::string dumpTree(const Node* node, const SourceText& source);
+
+} // namespace rcl

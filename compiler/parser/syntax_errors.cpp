@@ -1,0 +1,467 @@
+#include "parser/syntax_errors.h"
+
+#include <string>
+
+#include "diagnostics/codes.h"
+
+namespace rcl {
+
+namespace {
+
+constexpr uint64_t bit(TokenKind kind) { return 1ULL << static_cast<int>(kind); }
+
+constexpr uint64_t kOperators =
+    bit(TokenKind::Plus) | bit(TokenKind::Minus) | bit(TokenKind::Star) | bit(TokenKind::Slash) |
+    bit(TokenKind::Percent) | bit(TokenKind::EqualEqual) | bit(TokenKind::NotEqual) |
+    bit(TokenKind::Less) | bit(TokenKind::LessEqual) | bit(TokenKind::Greater) |
+    bit(TokenKind::GreaterEqual) | bit(TokenKind::And) | bit(TokenKind::Or) | bit(TokenKind::In) |
+    bit(TokenKind::LBracket);
+constexpr uint64_t kValueStarts =
+    bit(TokenKind::Number) | bit(TokenKind::String) | bit(TokenKind::Identifier) |
+    bit(TokenKind::True) | bit(TokenKind::False) | bit(TokenKind::LParen) |
+    bit(TokenKind::LBracket) | bit(TokenKind::Query0) | bit(TokenKind::Query1);
+
+bool isKeyword(TokenKind kind) {
+  return (kind >= TokenKind::If && kind <= TokenKind::Pass) || isCommandKind(kind);
+}
+
+struct Describer {
+  const SyntaxErrorContext& c;
+
+  std::string_view text(size_t i) const { return c.source.slice(c.tokens[i].range); }
+
+  /// How a message names token i: "'forward'", "the end of the line".
+  std::string token(size_t i) const {
+    const Token& t = c.tokens[i];
+    switch (t.kind) {
+    case TokenKind::Newline:
+      return "the end of the line";
+    case TokenKind::EndOfFile:
+      return "the end of the program";
+    case TokenKind::Dedent:
+      return "the end of the block";
+    case TokenKind::Indent:
+      return "an indented line";
+    case TokenKind::String: {
+      std::string s(text(i));
+      return s.size() > 30 ? "the string " + s.substr(0, 27) + "...\"" : "the string " + s;
+    }
+    default: {
+      std::string s(text(i));
+      if (s.size() > 30) {
+        s = s.substr(0, 27) + "...";
+      }
+      return "'" + s + "'";
+    }
+    }
+  }
+
+  /// "';'", "an operator or ';'", "a value".
+  std::string expected(uint64_t mask) const {
+    std::vector<std::string> parts;
+    constexpr uint64_t statement = bit(TokenKind::Identifier) | bit(TokenKind::If) |
+                                   bit(TokenKind::While) | bit(TokenKind::For) |
+                                   bit(TokenKind::Command0);
+    if ((mask & statement) == statement) {
+      return "a statement (a command, an assignment, 'if', 'while' or 'for')";
+    }
+    if (mask == bit(TokenKind::Identifier)) {
+      return "a variable name";
+    }
+    if ((mask & kValueStarts) == kValueStarts) {
+      parts.emplace_back("a value");
+      mask &= ~kValueStarts;
+      mask &= ~(bit(TokenKind::Minus) | bit(TokenKind::Plus) | bit(TokenKind::Not));
+    }
+    if ((mask & kOperators) != 0 && __builtin_popcountll(mask & kOperators) > 3) {
+      parts.emplace_back("an operator");
+      mask &= ~kOperators;
+    }
+    for (int k = 0; k < kTokenKindCount && parts.size() < 6; ++k) {
+      if ((mask >> k) & 1U) {
+        const auto kind = static_cast<TokenKind>(k);
+        if (kind == TokenKind::Command1 || kind == TokenKind::Command3 ||
+            kind == TokenKind::Query1 || kind == TokenKind::Query0) {
+          continue; // named once, by Command0
+        }
+        parts.emplace_back(kind == TokenKind::Command0 ? "a command" : std::string(displayName(kind)));
+      }
+    }
+    std::string out;
+    for (size_t i = 0; i < parts.size(); ++i) {
+      out += (i == 0 ? "" : i + 1 == parts.size() ? " or " : ", ") + parts[i];
+    }
+    return out;
+  }
+};
+
+Diagnostic make(std::string_view code, TextRange range, std::string message, std::string hint) {
+  Diagnostic d;
+  d.phase = Phase::Syntactic;
+  d.severity = Severity::Error;
+  d.code = std::string(code);
+  d.range = range;
+  d.message = std::move(message);
+  d.hint = std::move(hint);
+  return d;
+}
+
+/// Where a complaint about token i goes: the token itself, or for an end of line or file the
+/// point just after the previous token (so it is not on the next line).
+TextRange anchor(const SyntaxErrorContext& c, size_t i) {
+  const Token& t = c.tokens[i];
+  if ((t.kind == TokenKind::Newline || t.kind == TokenKind::EndOfFile ||
+       t.kind == TokenKind::Dedent || t.range.empty()) &&
+      i > 0) {
+    const uint32_t end = c.tokens[i - 1].range.end;
+    return {end, end};
+  }
+  return t.range;
+}
+
+/// The end of the statement that starts at `from`: the last token before ';' or the line end.
+size_t statementEnd(const std::vector<Token>& tokens, size_t from) {
+  size_t last = from;
+  int depth = 0;
+  for (size_t i = from; i < tokens.size(); ++i) {
+    const TokenKind k = tokens[i].kind;
+    if (k == TokenKind::LParen || k == TokenKind::LBracket) {
+      ++depth;
+    } else if ((k == TokenKind::RParen || k == TokenKind::RBracket) && depth > 0) {
+      --depth;
+    } else if (k == TokenKind::Newline || k == TokenKind::EndOfFile || k == TokenKind::Dedent ||
+               k == TokenKind::Indent || (depth == 0 && (k == TokenKind::Semicolon || k == TokenKind::Colon))) {
+      break;
+    }
+    if (!tokens[i].synthetic()) {
+      last = i;
+    }
+  }
+  return last;
+}
+
+/// Counts the arguments written after the command token at `command`.
+size_t countArguments(const std::vector<Token>& tokens, size_t command) {
+  size_t commas = 0;
+  bool any = false;
+  int depth = 0;
+  for (size_t i = command + 1; i < tokens.size(); ++i) {
+    const TokenKind k = tokens[i].kind;
+    if (depth == 0 && (k == TokenKind::Semicolon || k == TokenKind::Newline ||
+                       k == TokenKind::EndOfFile || k == TokenKind::Colon ||
+                       k == TokenKind::Dedent)) {
+      break;
+    }
+    if (k == TokenKind::LParen || k == TokenKind::LBracket) {
+      ++depth;
+    } else if (k == TokenKind::RParen || k == TokenKind::RBracket) {
+      --depth;
+    } else if (k == TokenKind::Comma && depth == 0) {
+      ++commas;
+      continue;
+    }
+    any = true;
+  }
+  return any || commas > 0 ? commas + 1 : 0;
+}
+
+std::string plural(size_t n, std::string_view word) {
+  return std::to_string(n) + " " + std::string(word) + (n == 1 ? "" : "s");
+}
+
+std::optional<Diagnostic> argumentCount(const SyntaxErrorContext& c) {
+  // A command's alternative may already be complete when the parser meets the extra ',':
+  // then the statement's first token names the command.
+  std::optional<size_t> command = c.command;
+  const TokenKind first = c.tokens[c.statementStart].kind;
+  if (!command && (first == TokenKind::Command0 || first == TokenKind::Command1 ||
+                   first == TokenKind::Command3)) {
+    command = c.statementStart;
+  }
+  if (!command) {
+    return std::nullopt;
+  }
+  const Token& t = c.tokens[*command];
+  const CommandInfo& info = c.commands.at(t.command);
+  const bool call = info.shape == CommandShape::Call;
+  // A call's arguments sit inside its parentheses: count from the '(' after the name.
+  size_t got = 0;
+  if (call) {
+    if (*command + 1 >= c.tokens.size() || c.tokens[*command + 1].kind != TokenKind::LParen) {
+      return make(codes::ArgumentCount, t.range,
+                  info.name + " needs its argument in parentheses",
+                  "write it as '" + (info.example.empty() ? info.signature() : info.example) + "'");
+    }
+    int depth = 0;
+    bool any = false;
+    size_t commas = 0;
+    for (size_t i = *command + 2; i < c.tokens.size(); ++i) {
+      const TokenKind k = c.tokens[i].kind;
+      if (k == TokenKind::RParen && depth == 0) {
+        break;
+      }
+      if (k == TokenKind::Newline || k == TokenKind::EndOfFile || k == TokenKind::Semicolon) {
+        break;
+      }
+      if (k == TokenKind::LParen || k == TokenKind::LBracket) {
+        ++depth;
+      } else if (k == TokenKind::RParen || k == TokenKind::RBracket) {
+        --depth;
+      } else if (k == TokenKind::Comma && depth == 0) {
+        ++commas;
+        continue;
+      }
+      any = true;
+    }
+    got = any || commas ? commas + 1 : 0;
+  } else if (info.isQuery && info.shape == CommandShape::Bare &&
+             c.tokens[c.at].kind != TokenKind::RParen) {
+    // get_objects("x"): the only thing allowed inside the parentheses is nothing.
+    if (*command + 1 < c.tokens.size() && c.tokens[*command + 1].kind == TokenKind::LParen) {
+      got = 1;
+    } else {
+      return std::nullopt;
+    }
+  } else {
+    got = countArguments(c.tokens, *command);
+  }
+  const size_t want = info.args.size();
+  if (got == want || (info.shape == CommandShape::Pose && got == 1)) {
+    return std::nullopt;
+  }
+  std::string names;
+  for (size_t i = 0; i < info.args.size(); ++i) {
+    names += (i ? ", " : "") + info.args[i].name;
+  }
+  std::string message = info.name + " takes ";
+  if (want == 0) {
+    message += "no arguments";
+  } else {
+    message += plural(want, "argument") + " (" + names + ")";
+    if (info.shape == CommandShape::Pose) {
+      message += " or one position";
+    }
+  }
+  message += ", got " + std::to_string(got);
+  const size_t end = call ? c.at : statementEnd(c.tokens, *command);
+  TextRange range{t.range.begin, std::max(t.range.end, c.tokens[end].range.end)};
+  std::string hint = "write it as '" + info.signature() + ";'";
+  if (info.isQuery) {
+    hint = "write it as '" + info.signature() + "'";
+  }
+  if (!info.example.empty() && info.example != info.signature() + ";") {
+    hint += ", e.g. '" + info.example + "'";
+  }
+  if (info.shape == CommandShape::One && got > 1) {
+    hint += "; to pass a tuple write it in parentheses";
+  }
+  return make(codes::ArgumentCount, range, message, hint);
+}
+
+std::string commandList(const CommandTable& commands, bool queries) {
+  std::string out;
+  for (const auto& name : commands.names(queries)) {
+    out += (out.empty() ? "" : ", ") + name;
+  }
+  return out;
+}
+
+} // namespace
+
+bool startsStatement(const std::vector<Token>& tokens, size_t index) {
+  const TokenKind k = tokens[index].kind;
+  if (k == TokenKind::Command0 || k == TokenKind::Command1 || k == TokenKind::Command3) {
+    return true;
+  }
+  return k == TokenKind::Identifier && index + 1 < tokens.size() &&
+         tokens[index + 1].kind == TokenKind::Assign;
+}
+
+Diagnostic missingSemicolon(const SyntaxErrorContext& c) {
+  const uint32_t end = c.at > 0 ? c.tokens[c.at - 1].range.end : 0;
+  Diagnostic d = make(codes::MissingSemicolon, {end, end},
+                      "missing ';' at the end of the statement",
+                      "every command and assignment ends with ';', e.g. 'x = 10;'");
+  d.fixes.push_back({"Insert ';'", {end, end}, ";"});
+  return d;
+}
+
+Diagnostic missingColon(const SyntaxErrorContext& c) {
+  const uint32_t end = c.at > 0 ? c.tokens[c.at - 1].range.end : 0;
+  const std::string keyword(c.source.slice(c.tokens[c.statementStart].range));
+  const bool isElse = c.tokens[c.statementStart].kind == TokenKind::Else;
+  Diagnostic d = make(codes::MissingColon, {end, end},
+                      isElse ? "missing ':' after 'else'"
+                             : "missing ':' after the condition of '" + keyword + "'",
+                      isElse ? "write 'else:' and indent the block below it"
+                             : "end the '" + keyword + "' line with ':', e.g. '" + keyword +
+                                   " x > 0:', and indent the block below it");
+  d.fixes.push_back({"Insert ':'", {end, end}, ":"});
+  return d;
+}
+
+Diagnostic emptyBlock(const SyntaxErrorContext& c, size_t header) {
+  const Token& h = c.tokens[header];
+  const std::string keyword(c.source.slice(h.range));
+  size_t last = header;
+  for (size_t i = header; i < c.at && c.tokens[i].kind != TokenKind::Newline; ++i) {
+    last = i;
+  }
+  return make(codes::EmptyBlock, {h.range.begin, c.tokens[last].range.end},
+              "'" + keyword + "' has no body: the line after it is not indented",
+              "indent the statements that belong to this '" + keyword +
+                  "' by 4 spaces, or write 'pass;' on an indented line for an empty body");
+}
+
+Diagnostic describeSyntaxError(const SyntaxErrorContext& c) {
+  const Describer say{c};
+  const Token& tok = c.tokens[c.at];
+  const size_t start = c.statementStart;
+  const Token& first = c.tokens[start];
+
+  // forward = 1;  if = 3;  True = 1; (then the parser stops at the keyword itself)
+  if (c.at == start && isKeyword(tok.kind) && c.at + 1 < c.tokens.size() &&
+      c.tokens[c.at + 1].kind == TokenKind::Assign) {
+    const std::string name(say.text(start));
+    return make(codes::AssignToKeyword, {tok.range.begin, c.tokens[c.at + 1].range.end},
+                "cannot assign to '" + name + "': it is " +
+                    (isCommandKind(tok.kind) ? "the name of a command" : "a keyword"),
+                "use another variable name, e.g. '" + name + "_value'");
+  }
+  if (tok.kind == TokenKind::Assign && c.at == start + 1 && isKeyword(first.kind)) {
+    const std::string name(say.text(start));
+    const bool command = isCommandKind(first.kind);
+    Diagnostic d = make(codes::AssignToKeyword, {first.range.begin, tok.range.end},
+                        "cannot assign to '" + name + "': it is " +
+                            (command ? "the name of a command" : "a keyword"),
+                        "use another variable name, e.g. '" + name + "_value'");
+    return d;
+  }
+
+  // A statement that starts with a name the parser takes for an assignment target.
+  if (first.kind == TokenKind::Identifier && c.at == start + 1 &&
+      expects(c.expected, TokenKind::Assign)) {
+    const std::string name(say.text(start));
+    if (tok.kind == TokenKind::EqualEqual) {
+      Diagnostic d = make(codes::UnexpectedToken, tok.range,
+                          "'==' compares values; to assign a value use '='",
+                          "write '" + name + " = ...;'");
+      d.fixes.push_back({"Change to '='", tok.range, "="});
+      return d;
+    }
+    const CommandInfo* guess = c.commands.suggest(name);
+    const bool call = tok.kind == TokenKind::LParen;
+    if (guess) {
+      // Show the statement as it would read with the fix, so the reader sees the whole change.
+      const size_t last = statementEnd(c.tokens, start);
+      std::string fixed(c.source.slice({first.range.end, c.tokens[last].range.end}));
+      fixed = guess->name + fixed;
+      if (call && !guess->isQuery) {
+        // navigate_to(3, 2, 0) → goto 3, 2, 0; : commands take their arguments bare.
+        const size_t open = start + 1;
+        size_t close = open;
+        for (int depth = 0; close < c.tokens.size(); ++close) {
+          const TokenKind k = c.tokens[close].kind;
+          depth += k == TokenKind::LParen ? 1 : k == TokenKind::RParen ? -1 : 0;
+          if (depth == 0 || k == TokenKind::Newline || k == TokenKind::EndOfFile) {
+            break;
+          }
+        }
+        if (close < c.tokens.size() && c.tokens[close].kind == TokenKind::RParen) {
+          fixed = guess->name + " " +
+                  std::string(c.source.slice({c.tokens[open].range.end, c.tokens[close].range.begin}));
+        }
+      }
+      if (fixed.size() > 80 || (call && guess->isQuery)) {
+        fixed = guess->example.empty() ? guess->signature() : guess->example;
+      } else {
+        fixed += ";";
+      }
+      Diagnostic d = make(call && guess->isQuery ? codes::UnknownFunction : codes::UnknownCommand,
+                          first.range,
+                          (call && guess->isQuery ? "unknown function '" : "unknown command '") + name +
+                              "'; did you mean '" + guess->name + "'?",
+                          "write '" + fixed + "'");
+      d.fixes.push_back({"Change to '" + guess->name + "'", first.range, guess->name});
+      return d;
+    }
+    if (call) {
+      return make(codes::UnknownFunction, first.range,
+                  "RCL has no function '" + name + "'",
+                  "use one of the commands (" + commandList(c.commands, false) +
+                      ") or perception calls (" + commandList(c.commands, true) + ")");
+    }
+    return make(codes::UnknownCommand, first.range, "unknown command '" + name + "'",
+                "the commands are " + commandList(c.commands, false) + "; to set a variable write '" +
+                    name + " = value;'");
+  }
+
+  // len(x), abs(y): calls of functions RCL lacks, inside an expression.
+  if (tok.kind == TokenKind::LParen && c.at > 0 &&
+      c.tokens[c.at - 1].kind == TokenKind::Identifier) {
+    const Token& callee = c.tokens[c.at - 1];
+    const std::string name(say.text(c.at - 1));
+    if (const CommandInfo* guess = c.commands.suggest(name, /*queriesOnly=*/true)) {
+      Diagnostic d = make(codes::UnknownFunction, callee.range,
+                          "unknown function '" + name + "'; did you mean '" + guess->name + "'?",
+                          "write it as '" + (guess->example.empty() ? guess->signature() : guess->example) + "'");
+      d.fixes.push_back({"Change to '" + guess->name + "'", callee.range, guess->name});
+      return d;
+    }
+    return make(codes::UnknownFunction, callee.range, "RCL has no function '" + name + "'",
+                "RCL has no user functions; the values the robot can give are " +
+                    commandList(c.commands, true));
+  }
+
+  if (auto d = argumentCount(c)) {
+    return *d;
+  }
+
+  if ((tok.kind == TokenKind::Else || tok.kind == TokenKind::Elif) && c.at == start) {
+    const std::string keyword(say.text(c.at));
+    return make(codes::ElseWithoutIf, tok.range,
+                "'" + keyword + "' without a matching 'if'",
+                "'" + keyword + "' must follow the block of an 'if' and line up with that 'if'");
+  }
+
+  if (isCommandKind(tok.kind) && c.at == start && !expects(c.expected, tok.kind)) {
+    // A perception call used as a statement: get_objects;
+    const std::string name(say.text(c.at));
+    return make(codes::UnexpectedToken, tok.range,
+                "'" + name + "' gives a value but does nothing with it",
+                "store it in a variable, e.g. 'result = " + name + ";'");
+  }
+
+  const bool valueExpected = (c.expected & kValueStarts) == kValueStarts &&
+                             (c.expected & bit(TokenKind::Semicolon)) == 0;
+  if (valueExpected) {
+    std::string after = c.at > 0 ? " after " + say.token(c.at - 1) : "";
+    return make(codes::ExpectedExpression, anchor(c, c.at),
+                "expected a value" + after + ", found " + say.token(c.at),
+                "write a number, a string, a variable or an expression here");
+  }
+
+  std::string message = "unexpected " + say.token(c.at);
+  if (c.at > 0 && c.at != start) {
+    message += " after " + say.token(c.at - 1);
+  }
+  const std::string expected = say.expected(c.expected);
+  if (!expected.empty()) {
+    message += "; expected " + expected;
+  }
+  std::string hint;
+  if (tok.kind == TokenKind::Comma) {
+    hint = "only goto and set_end take several arguments; a tuple needs parentheses: (1, 2, 3)";
+  } else if (tok.kind == TokenKind::Assign) {
+    hint = "to compare values use '=='";
+  } else if (tok.kind == TokenKind::Colon) {
+    hint = "':' only ends the line of an 'if', 'elif', 'else', 'while' or 'for'";
+  }
+  Diagnostic d = make(codes::UnexpectedToken, anchor(c, c.at), message, hint);
+  if (tok.kind == TokenKind::Assign && expects(c.expected, TokenKind::EqualEqual)) {
+    d.fixes.push_back({"Change to '=='", tok.range, "=="});
+  }
+  return d;
+}
+
+} // namespace rcl

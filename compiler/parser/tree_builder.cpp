@@ -1,0 +1,409 @@
+#include "parser/tree_builder.h"
+
+#include "diagnostics/codes.h"
+#include "lexer/literals.h"
+
+namespace rcl {
+
+namespace {
+
+Op binaryOp(TokenKind kind) {
+  switch (kind) {
+  case TokenKind::Plus:
+    return Op::Add;
+  case TokenKind::Minus:
+    return Op::Sub;
+  case TokenKind::Star:
+    return Op::Mul;
+  case TokenKind::Slash:
+    return Op::Div;
+  case TokenKind::Percent:
+    return Op::Mod;
+  case TokenKind::EqualEqual:
+    return Op::Eq;
+  case TokenKind::NotEqual:
+    return Op::Ne;
+  case TokenKind::Less:
+    return Op::Lt;
+  case TokenKind::LessEqual:
+    return Op::Le;
+  case TokenKind::Greater:
+    return Op::Gt;
+  case TokenKind::GreaterEqual:
+    return Op::Ge;
+  case TokenKind::In:
+    return Op::In;
+  case TokenKind::And:
+    return Op::And;
+  case TokenKind::Or:
+    return Op::Or;
+  default:
+    return Op::None;
+  }
+}
+
+Op unaryOp(TokenKind kind) {
+  switch (kind) {
+  case TokenKind::Minus:
+    return Op::Neg;
+  case TokenKind::Plus:
+    return Op::Plus;
+  case TokenKind::Not:
+    return Op::Not;
+  default:
+    return Op::None;
+  }
+}
+
+} // namespace
+
+TreeBuilder::TreeBuilder(const SourceText& source, const std::vector<Token>& tokens,
+                         SyntaxTree& tree, std::vector<Diagnostic>& diagnostics)
+    : source_(source), tokens_(tokens), tree_(tree), diagnostics_(diagnostics) {}
+
+TextRange TreeBuilder::rangeOf(const ParseValue& value) const {
+  return value.node ? value.node->range : tokens_[value.token].range;
+}
+
+bool TreeBuilder::carriesError(std::span<const ParseValue> values) const {
+  for (const ParseValue& v : values) {
+    if (v.node ? v.node->hasError() : tokens_[v.token].hasError()) {
+      return true;
+    }
+  }
+  return false;
+}
+
+Node* TreeBuilder::node(NodeKind kind, std::span<const ParseValue> values, uint32_t fallback) {
+  TextRange range{fallback, fallback};
+  if (!values.empty()) {
+    range = {rangeOf(values.front()).begin, rangeOf(values.back()).end};
+  }
+  return tree_.newNode(kind, range);
+}
+
+Node* TreeBuilder::errorNode(uint32_t at) {
+  Node* n = tree_.newNode(NodeKind::Error, {at, at});
+  n->flags |= NodeHasError;
+  return n;
+}
+
+void TreeBuilder::setChildren(Node* parent, const std::vector<Node*>& children) {
+  parent->children = tree_.newChildren(children.size());
+  std::copy(children.begin(), children.end(), parent->children.begin());
+}
+
+Node* TreeBuilder::build(BuildAction action, std::span<const ParseValue> values, bool hadError,
+                         uint32_t fallback) {
+  // Nodes of the span in order; most actions only need these.
+  std::vector<Node*> nodes;
+  for (const ParseValue& v : values) {
+    if (v.node) {
+      nodes.push_back(v.node);
+    }
+  }
+  const uint32_t end = values.empty() ? fallback : rangeOf(values.back()).end;
+  Node* out = nullptr;
+  bool statementLevel = false; // compound nodes do not inherit their children's errors
+  switch (action) {
+  case BuildAction::None:
+    return nodes.empty() ? errorNode(fallback) : nodes.front();
+  case BuildAction::Program:
+  case BuildAction::Block:
+    out = node(action == BuildAction::Program ? NodeKind::Program : NodeKind::Block, values,
+               fallback);
+    setChildren(out, nodes);
+    statementLevel = true;
+    break;
+  case BuildAction::UnexpectedIndent:
+    return buildUnexpectedIndent(values, fallback);
+  case BuildAction::Assign: {
+    out = node(NodeKind::Assign, values, fallback);
+    Node* target = errorNode(fallback);
+    if (!values.empty() && !values.front().node) {
+      const Token& t = tokens_[values.front().token];
+      target = tree_.newNode(NodeKind::Name, t.range);
+      target->text = source_.slice(t.range);
+      if (t.hasError()) {
+        target->flags |= NodeHasError;
+      }
+    }
+    setChildren(out, {target, nodes.empty() ? errorNode(end) : nodes.front()});
+    break;
+  }
+  case BuildAction::Break:
+  case BuildAction::Continue:
+  case BuildAction::Pass:
+    out = node(action == BuildAction::Break      ? NodeKind::Break
+               : action == BuildAction::Continue ? NodeKind::Continue
+                                                 : NodeKind::Pass,
+               values, fallback);
+    break;
+  case BuildAction::Command:
+  case BuildAction::Query:
+    out = node(action == BuildAction::Command ? NodeKind::Command : NodeKind::Query, values,
+               fallback);
+    if (!values.empty() && !values.front().node) {
+      out->command = tokens_[values.front().token].command;
+    }
+    setChildren(out, nodes);
+    break;
+  case BuildAction::If:
+    out = buildIf(values, fallback);
+    statementLevel = true;
+    break;
+  case BuildAction::While:
+    out = node(NodeKind::While, values, fallback);
+    setChildren(out, {nodes.size() >= 1 && nodes[0]->kind != NodeKind::Block ? nodes[0]
+                                                                              : errorNode(end),
+                      !nodes.empty() && nodes.back()->kind == NodeKind::Block
+                          ? nodes.back()
+                          : tree_.newNode(NodeKind::Block, {end, end})});
+    statementLevel = true;
+    break;
+  case BuildAction::For: {
+    out = node(NodeKind::For, values, fallback);
+    Node* variable = nullptr;
+    for (const ParseValue& v : values) {
+      if (!v.node && tokens_[v.token].kind == TokenKind::Identifier) {
+        const Token& t = tokens_[v.token];
+        variable = tree_.newNode(NodeKind::Name, t.range);
+        variable->text = source_.slice(t.range);
+        if (t.hasError()) {
+          variable->flags |= NodeHasError;
+          hadError = true;
+        }
+        break;
+      }
+    }
+    Node* iterable = nullptr;
+    Node* body = nullptr;
+    for (Node* n : nodes) {
+      if (n->kind == NodeKind::Block && n == nodes.back()) {
+        body = n;
+      } else if (!iterable) {
+        iterable = n;
+      }
+    }
+    setChildren(out, {variable ? variable : errorNode(fallback), iterable ? iterable : errorNode(end),
+                      body ? body : tree_.newNode(NodeKind::Block, {end, end})});
+    statementLevel = true;
+    break;
+  }
+  case BuildAction::BoolChain:
+  case BuildAction::BinaryChain:
+  case BuildAction::Compare:
+    out = buildChain(values, fallback);
+    break;
+  case BuildAction::Unary: {
+    if (values.empty() || values.front().node) {
+      return nodes.empty() ? errorNode(fallback) : nodes.front();
+    }
+    out = node(NodeKind::Unary, values, fallback);
+    out->op = unaryOp(tokens_[values.front().token].kind);
+    setChildren(out, {nodes.empty() ? errorNode(end) : nodes.front()});
+    break;
+  }
+  case BuildAction::Postfix: {
+    if (nodes.empty()) {
+      return errorNode(fallback);
+    }
+    Node* base = nodes.front();
+    size_t next = 1;
+    for (const ParseValue& v : values) {
+      if (!v.node && tokens_[v.token].kind == TokenKind::LBracket) {
+        Node* index = next < nodes.size() ? nodes[next++] : errorNode(end);
+        Node* n = tree_.newNode(NodeKind::Index, {base->range.begin, index->range.end});
+        setChildren(n, {base, index});
+        if (base->hasError() || index->hasError()) {
+          n->flags |= NodeHasError;
+        }
+        base = n;
+      }
+    }
+    base->range.end = std::max(base->range.end, end);
+    out = base;
+    break;
+  }
+  case BuildAction::Number:
+  case BuildAction::String:
+  case BuildAction::Bool:
+  case BuildAction::Name: {
+    if (values.empty() || values.front().node) {
+      return errorNode(fallback);
+    }
+    const Token& t = tokens_[values.front().token];
+    const std::string_view text = source_.slice(t.range);
+    out = tree_.newNode(action == BuildAction::Number   ? NodeKind::Number
+                        : action == BuildAction::String ? NodeKind::String
+                        : action == BuildAction::Bool   ? NodeKind::Bool
+                                                        : NodeKind::Name,
+                        t.range);
+    if (action == BuildAction::Number) {
+      out->number = numberValue(text);
+    } else if (action == BuildAction::String) {
+      out->text = tree_.keep(stringValue(text));
+    } else if (action == BuildAction::Bool) {
+      out->number = t.kind == TokenKind::True ? 1 : 0;
+    } else {
+      out->text = text;
+    }
+    break;
+  }
+  case BuildAction::Paren:
+    out = buildParen(values, fallback);
+    break;
+  case BuildAction::List:
+    out = node(NodeKind::List, values, fallback);
+    setChildren(out, nodes);
+    break;
+  }
+  if (hadError || (!statementLevel && carriesError(values))) {
+    out->flags |= NodeHasError;
+  }
+  return out;
+}
+
+Node* TreeBuilder::buildChain(std::span<const ParseValue> values, uint32_t fallback) {
+  // operand (op operand)*, folded to the left; `not in` is two tokens.
+  Node* result = nullptr;
+  Op pending = Op::None;
+  bool sawNot = false;
+  for (const ParseValue& v : values) {
+    if (v.node) {
+      if (!result) {
+        result = v.node;
+        continue;
+      }
+      Node* n = tree_.newNode(NodeKind::Binary, {result->range.begin, v.node->range.end});
+      n->op = pending == Op::None ? Op::Eq : pending;
+      setChildren(n, {result, v.node});
+      if (result->hasError() || v.node->hasError()) {
+        n->flags |= NodeHasError;
+      }
+      result = n;
+      pending = Op::None;
+      continue;
+    }
+    const TokenKind kind = tokens_[v.token].kind;
+    if (kind == TokenKind::Not) {
+      sawNot = true;
+    } else {
+      pending = (sawNot && kind == TokenKind::In) ? Op::NotIn : binaryOp(kind);
+      sawNot = false;
+    }
+  }
+  if (!result) {
+    return errorNode(fallback);
+  }
+  if (pending != Op::None || sawNot) {
+    // An operator with nothing after it: recovery already reported it.
+    const uint32_t end = rangeOf(values.back()).end;
+    Node* n = tree_.newNode(NodeKind::Binary, {result->range.begin, end});
+    n->op = sawNot ? Op::NotIn : pending;
+    setChildren(n, {result, errorNode(end)});
+    n->flags |= NodeHasError;
+    result = n;
+  }
+  return result;
+}
+
+Node* TreeBuilder::buildIf(std::span<const ParseValue> values, uint32_t fallback) {
+  Node* out = node(NodeKind::If, values, fallback);
+  std::vector<Node*> children;
+  // Walk: keyword, [condition], block; the else keyword has no condition.
+  bool expectCondition = false;
+  bool inElse = false;
+  for (const ParseValue& v : values) {
+    if (!v.node) {
+      const TokenKind kind = tokens_[v.token].kind;
+      if (kind == TokenKind::If || kind == TokenKind::Elif) {
+        expectCondition = true;
+        inElse = false;
+      } else if (kind == TokenKind::Else) {
+        expectCondition = false;
+        inElse = true;
+      }
+      continue;
+    }
+    if (v.node->kind == NodeKind::Block) {
+      if (expectCondition) {
+        children.push_back(errorNode(v.node->range.begin)); // the condition was lost
+        expectCondition = false;
+      }
+      if (inElse) {
+        out->flags |= NodeHasElse;
+      }
+      children.push_back(v.node);
+    } else if (expectCondition) {
+      children.push_back(v.node);
+      expectCondition = false;
+    }
+  }
+  if (expectCondition) {
+    children.push_back(errorNode(out->range.end));
+  }
+  // Keep the shape [cond, block]* [else]: a condition without its block gets an empty one.
+  const size_t pairs = (children.size() - (out->hasElse() ? 1 : 0));
+  if (pairs % 2 == 1) {
+    children.insert(children.begin() + static_cast<long>(pairs),
+                    tree_.newNode(NodeKind::Block, {out->range.end, out->range.end}));
+  }
+  if (children.empty()) {
+    children = {errorNode(fallback), tree_.newNode(NodeKind::Block, {fallback, fallback})};
+  }
+  setChildren(out, children);
+  return out;
+}
+
+Node* TreeBuilder::buildParen(std::span<const ParseValue> values, uint32_t fallback) {
+  std::vector<Node*> elements;
+  for (const ParseValue& v : values) {
+    if (v.node) {
+      elements.push_back(v.node);
+    }
+  }
+  if (elements.size() == 1) {
+    Node* inner = elements.front();
+    inner->flags |= NodeParenthesized;
+    return inner;
+  }
+  Node* out = node(elements.empty() ? NodeKind::Error : NodeKind::Tuple, values, fallback);
+  setChildren(out, elements);
+  if (elements.empty() || carriesError(values)) {
+    out->flags |= NodeHasError;
+  }
+  return out;
+}
+
+Node* TreeBuilder::buildUnexpectedIndent(std::span<const ParseValue> values, uint32_t fallback) {
+  // The statements are parsed and checked like any others; only the indent is wrong.
+  Node* out = node(NodeKind::Block, values, fallback);
+  std::vector<Node*> nodes;
+  for (const ParseValue& v : values) {
+    if (v.node) {
+      nodes.push_back(v.node);
+    }
+  }
+  setChildren(out, nodes);
+  if (!values.empty() && !values.front().node) {
+    const Token& indent = tokens_[values.front().token];
+    const uint32_t line0 = source_.lineOf(indent.range.end);
+    // A header whose error was reported on the line before already explains this block.
+    if (lastErrorLine_ + 1 != static_cast<int64_t>(line0) &&
+        lastErrorLine_ != static_cast<int64_t>(line0)) {
+      Diagnostic d;
+      d.phase = Phase::Syntactic;
+      d.code = std::string(codes::UnexpectedIndent);
+      d.range = indent.range.empty() ? TextRange{source_.lineStart(line0), indent.range.end}
+                                     : indent.range;
+      d.message = "unexpected indent: this line is indented more than the one before, but no "
+                  "'if', 'elif', 'else', 'while' or 'for' opens a block here";
+      d.hint = "remove the extra indentation so the line lines up with the statement above";
+      diagnostics_.push_back(std::move(d));
+    }
+  }
+  return out;
+}
+
+} // namespace rcl

@@ -1,0 +1,43 @@
+#pragma once
+// One compilation of one RCL text: every phase the compiler has, run in order, with all their
+// diagnostics in one sorted list. The CLI, the language server and the verifier all start here,
+// so they can never disagree about what a program means.
+
+#include <memory>
+#include <vector>
+
+#include "diagnostics/diagnostic.h"
+#include "grammar/command_table.h"
+#include "parser/parser.h"
+#include "source/source_text.h"
+
+namespace rcl {
+
+struct CompileOptions {
+  const CommandTable* commands = nullptr; // nullptr: the built-in table
+  bool warnings = true;                   // report warnings (unused variable, ...)
+  size_t maxDiagnostics = DiagnosticCap::kDefaultLimit;         // more are counted, not kept (hostile input)
+};
+
+class Compilation {
+public:
+  Compilation(SourceText source, CompileOptions options = {});
+
+  const SourceText& source() const { return source_; }
+  const CommandTable& commands() const { return *commands_; }
+  const ParseResult& parse() const { return parse_; }
+  /// All diagnostics of every phase, sorted by position.
+  const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+  /// Diagnostics beyond CompileOptions::maxDiagnostics, counted but not kept.
+  const DiagnosticCounts& omitted() const { return omitted_; }
+  bool hasErrors() const { return rcl::hasErrors(diagnostics_) || omitted_.errors > 0; }
+
+private:
+  SourceText source_;
+  const CommandTable* commands_;
+  ParseResult parse_;
+  std::vector<Diagnostic> diagnostics_;
+  DiagnosticCounts omitted_;
+};
+
+} // namespace rcl
