@@ -19,3 +19,7 @@ foreach(dir ${RCL_TEST_DIRS})
 endforeach()
 
 add_subdirectory(golden)
+
+if(RCL_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -31,7 +31,7 @@ struct SyntaxTree::Arena {
     used = (used + align - 1) & ~(align - 1);
     if (used + size > kBlockSize) {
       const size_t blockSize = std::max(kBlockSize, size);
-      blocks.push_back(std::make_unique<std::byte[]>(blockSize));
+      blocks.push_back(std::make_unique_for_overwrite<std::byte[]>(blockSize)); // no zeroing
       used = 0;
       if (blockSize > kBlockSize) {
         // An oversized request gets a block of its own; the next request starts a fresh one.

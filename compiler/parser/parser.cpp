@@ -34,6 +34,13 @@ constexpr uint16_t kStatementList = ll1::NT_stmts;
 
 constexpr uint64_t bit(TokenKind kind) { return 1ULL << static_cast<int>(kind); }
 
+/// Actions that build nothing when their alternative matched a single operand.
+constexpr bool passesOperandUp(int production) {
+  const BuildAction action = ll1::kProductions[production].action;
+  return action == BuildAction::BoolChain || action == BuildAction::BinaryChain ||
+         action == BuildAction::Compare || action == BuildAction::Postfix;
+}
+
 bool isSync(TokenKind kind) {
   switch (kind) {
   case TokenKind::Semicolon:
@@ -47,6 +54,74 @@ bool isSync(TokenKind kind) {
     return false;
   }
 }
+
+/// The leftmost derivation the table forces from a nonterminal on a given token, done once:
+/// expanding `expr` on NUMBER always walks expr → and_expr → ... → primary → NUMBER, pushing the
+/// same symbols and opening the same alternatives. The parser replays that in one step instead
+/// of ten. The closure stops at a terminal or at an end-of-alternative marker, where values
+/// are needed.
+class ExpansionClosures {
+public:
+  struct Closure {
+    uint32_t symbolsBegin = 0; // into symbols: what replaces the nonterminal, bottom first
+    uint16_t symbolCount = 0;
+    uint32_t marksBegin = 0;   // into marks: the alternatives opened, outermost first
+    uint16_t markCount = 0;
+    bool valid = false;
+  };
+
+  static const ExpansionClosures& get() {
+    static const ExpansionClosures closures;
+    return closures;
+  }
+  const Closure& at(uint16_t nonterminal, TokenKind kind) const {
+    return table_[(nonterminal - kTerminalEnd) * kTokenKindCount + static_cast<int>(kind)];
+  }
+  const uint16_t* symbols(const Closure& c) const { return symbols_.data() + c.symbolsBegin; }
+  const uint16_t* marks(const Closure& c) const { return marks_.data() + c.marksBegin; }
+
+private:
+  ExpansionClosures() {
+    table_.resize(static_cast<size_t>(ll1::kNonterminalCount) * kTokenKindCount);
+    for (int n = 0; n < ll1::kNonterminalCount; ++n) {
+      for (int k = 0; k < kTokenKindCount; ++k) {
+        if (ll1::kTable[n][k] < 0) {
+          continue;
+        }
+        std::vector<uint16_t> stack{static_cast<uint16_t>(kTerminalEnd + n)};
+        std::vector<uint16_t> opened;
+        // Expand while a nonterminal is on top; ε-alternatives without an action just vanish.
+        while (!stack.empty() && stack.back() >= kTerminalEnd && stack.back() < kEndMarkerBase) {
+          const int production = ll1::kTable[stack.back() - kTerminalEnd][k];
+          if (production < 0) {
+            break; // cannot happen for a consistent table; the main loop will report
+          }
+          stack.pop_back();
+          const ll1::Production& p = ll1::kProductions[production];
+          if (p.action != BuildAction::None) {
+            stack.push_back(static_cast<uint16_t>(kEndMarkerBase + production));
+            opened.push_back(static_cast<uint16_t>(production));
+          }
+          for (int i = p.rhsLength - 1; i >= 0; --i) {
+            stack.push_back(ll1::kRhs[p.rhsBegin + i]);
+          }
+        }
+        Closure& c = table_[static_cast<size_t>(n) * kTokenKindCount + k];
+        c.valid = true;
+        c.symbolsBegin = static_cast<uint32_t>(symbols_.size());
+        c.symbolCount = static_cast<uint16_t>(stack.size());
+        symbols_.insert(symbols_.end(), stack.begin(), stack.end());
+        c.marksBegin = static_cast<uint32_t>(marks_.size());
+        c.markCount = static_cast<uint16_t>(opened.size());
+        marks_.insert(marks_.end(), opened.begin(), opened.end());
+      }
+    }
+  }
+
+  std::vector<Closure> table_;
+  std::vector<uint16_t> symbols_;
+  std::vector<uint16_t> marks_;
+};
 
 class Parser {
 public:
@@ -73,7 +148,6 @@ private:
 
   TokenKind current() const { return pending_.empty() ? tokens_[pos_].kind : pending_.back(); }
   void shift();
-  void expand(int production);
   void finish(int production);
   uint64_t expectedSet() const;
   void recover();
@@ -88,6 +162,7 @@ private:
   std::vector<Token>& tokens_;
   std::vector<Diagnostic>& diagnostics_;
   TreeBuilder builder_;
+  const ExpansionClosures& closures_ = ExpansionClosures::get();
 
   std::vector<uint16_t> stack_;
   std::vector<ParseValue> values_;
@@ -102,6 +177,9 @@ private:
 };
 
 Node* Parser::run() {
+  stack_.reserve(256);
+  values_.reserve(256);
+  marks_.reserve(128);
   stack_.push_back(ll1::kStartSymbol);
   // A guard against a recovery bug looping: every step consumes a token, pops a symbol or
   // expands a production, and expansions per token are bounded by the grammar.
@@ -119,6 +197,13 @@ Node* Parser::run() {
     const uint16_t symbol = stack_.back();
     if (symbol >= kEndMarkerBase) {
       stack_.pop_back();
+      // Most expression levels only pass one operand up: leave it where it is.
+      const Mark& mark = marks_.back();
+      if (passesOperandUp(symbol - kEndMarkerBase) && !mark.error &&
+          values_.size() == mark.valueBase + 1 && values_.back().node) {
+        marks_.pop_back();
+        continue;
+      }
       finish(symbol - kEndMarkerBase);
       continue;
     }
@@ -132,10 +217,16 @@ Node* Parser::run() {
       }
       continue;
     }
-    const int production = ll1::kTable[symbol - kTerminalEnd][static_cast<int>(kind)];
-    if (production >= 0) {
+    const ExpansionClosures::Closure& closure = closures_.at(symbol, kind);
+    if (closure.valid) {
       stack_.pop_back();
-      expand(production);
+      const uint16_t* symbols = closures_.symbols(closure);
+      stack_.insert(stack_.end(), symbols, symbols + closure.symbolCount);
+      const uint16_t* opened = closures_.marks(closure);
+      const auto base = static_cast<uint32_t>(values_.size());
+      for (uint16_t i = 0; i < closure.markCount; ++i) {
+        marks_.push_back({base, opened[i], false});
+      }
     } else {
       recover();
     }
@@ -182,20 +273,10 @@ void Parser::shift() {
   }
 }
 
-void Parser::expand(int production) {
-  const ll1::Production& p = ll1::kProductions[production];
-  if (p.action != BuildAction::None) {
-    stack_.push_back(static_cast<uint16_t>(kEndMarkerBase + production));
-    marks_.push_back({static_cast<uint32_t>(values_.size()), static_cast<uint16_t>(production), false});
-  }
-  for (int i = p.rhsLength - 1; i >= 0; --i) {
-    stack_.push_back(ll1::kRhs[p.rhsBegin + i]);
-  }
-}
-
 void Parser::finish(int production) {
   const Mark mark = marks_.back();
   marks_.pop_back();
+
   const std::span<const ParseValue> span(values_.data() + mark.valueBase,
                                          values_.size() - mark.valueBase);
   const uint32_t fallback = pos_ > 0 ? tokens_[pos_ - 1].range.end : 0;
@@ -247,7 +328,7 @@ std::optional<size_t> Parser::openCommand() const {
 }
 
 SyntaxErrorContext Parser::context() const {
-  SyntaxErrorContext c{source_, tokens_, commands_};
+  SyntaxErrorContext c{source_, tokens_, commands_, 0, 0, 0, std::nullopt};
   c.at = pos_;
   c.statementStart = std::min(statementStart_, pos_);
   c.expected = expectedSet();

@@ -88,15 +88,28 @@ Node* TreeBuilder::errorNode(uint32_t at) {
   return n;
 }
 
-void TreeBuilder::setChildren(Node* parent, const std::vector<Node*>& children) {
+void TreeBuilder::setChildren(Node* parent, std::span<Node* const> children) {
   parent->children = tree_.newChildren(children.size());
   std::copy(children.begin(), children.end(), parent->children.begin());
 }
 
+void TreeBuilder::setChildren(Node* parent, std::initializer_list<Node*> children) {
+  setChildren(parent, std::span<Node* const>(children.begin(), children.size()));
+}
+
 Node* TreeBuilder::build(BuildAction action, std::span<const ParseValue> values, bool hadError,
                          uint32_t fallback) {
-  // Nodes of the span in order; most actions only need these.
-  std::vector<Node*> nodes;
+  // The hot path: an expression level that only passes its operand up (`x` is an expr, an
+  // and_expr, a comparison, an arith, a term and a postfix at once).
+  if (!hadError && values.size() == 1 && values.front().node &&
+      (action == BuildAction::BoolChain || action == BuildAction::BinaryChain ||
+       action == BuildAction::Compare || action == BuildAction::Postfix)) {
+    return values.front().node;
+  }
+  // Nodes of the span in order; most actions only need these. The buffer is reused: builders
+  // never nest.
+  std::vector<Node*>& nodes = scratch_;
+  nodes.clear();
   for (const ParseValue& v : values) {
     if (v.node) {
       nodes.push_back(v.node);
@@ -357,7 +370,8 @@ Node* TreeBuilder::buildIf(std::span<const ParseValue> values, uint32_t fallback
 }
 
 Node* TreeBuilder::buildParen(std::span<const ParseValue> values, uint32_t fallback) {
-  std::vector<Node*> elements;
+  std::vector<Node*>& elements = scratch_;
+  elements.clear();
   for (const ParseValue& v : values) {
     if (v.node) {
       elements.push_back(v.node);
@@ -379,7 +393,8 @@ Node* TreeBuilder::buildParen(std::span<const ParseValue> values, uint32_t fallb
 Node* TreeBuilder::buildUnexpectedIndent(std::span<const ParseValue> values, uint32_t fallback) {
   // The statements are parsed and checked like any others; only the indent is wrong.
   Node* out = node(NodeKind::Block, values, fallback);
-  std::vector<Node*> nodes;
+  std::vector<Node*>& nodes = scratch_;
+  nodes.clear();
   for (const ParseValue& v : values) {
     if (v.node) {
       nodes.push_back(v.node);

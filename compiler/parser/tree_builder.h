@@ -6,6 +6,7 @@
 // not by its position, so they tolerate the gaps error recovery leaves: a missing piece becomes
 // an Error node, and the node is flagged so later phases skip it.
 
+#include <initializer_list>
 #include <span>
 #include <vector>
 
@@ -42,7 +43,8 @@ private:
   Node* errorNode(uint32_t at);
   TextRange rangeOf(const ParseValue& value) const;
   bool carriesError(std::span<const ParseValue> values) const;
-  void setChildren(Node* parent, const std::vector<Node*>& children);
+  void setChildren(Node* parent, std::span<Node* const> children);
+  void setChildren(Node* parent, std::initializer_list<Node*> children);
 
   Node* buildChain(std::span<const ParseValue> values, uint32_t fallback);
   Node* buildIf(std::span<const ParseValue> values, uint32_t fallback);
@@ -54,6 +56,7 @@ private:
   SyntaxTree& tree_;
   std::vector<Diagnostic>& diagnostics_;
   int64_t lastErrorLine_ = -2;
+  std::vector<Node*> scratch_;
 };
 
 } // namespace rcl

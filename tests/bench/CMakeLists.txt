@@ -1,0 +1,7 @@
+# Performance suite (Google Benchmark). Built with the project, never run by ctest: run
+# tests/bench/run_benchmarks.sh, which prints the table kept in docs/performance.md.
+find_package(benchmark REQUIRED)
+
+add_executable(rcl-bench-frontend frontend_bench.cpp)
+target_link_libraries(rcl-bench-frontend PRIVATE rcl_compiler rcl_program_generator
+                      benchmark::benchmark_main)
