@@ -36,4 +36,20 @@ inline constexpr std::string_view ElseWithoutIf = "S013";
 inline constexpr std::string_view ArgumentCount = "S014";
 inline constexpr std::string_view TooManyErrors = "S099"; // the rest of a huge error list
 
+// Semantic
+inline constexpr std::string_view UndeclaredVariable = "M001";
+inline constexpr std::string_view MaybeUndefined = "M002"; // not assigned on every path
+inline constexpr std::string_view ArgumentType = "M003";
+inline constexpr std::string_view ArgumentRange = "M004";       // a constant out of range
+inline constexpr std::string_view MissingPrerequisite = "M005"; // goto before slam
+inline constexpr std::string_view OperandType = "M006";
+inline constexpr std::string_view BreakOutsideLoop = "M007";
+inline constexpr std::string_view DivisionByZero = "M008";
+inline constexpr std::string_view NestedTooDeeply = "M009";
+// Semantic warnings
+inline constexpr std::string_view UnusedVariable = "M101";
+inline constexpr std::string_view UnreachableStatement = "M102";
+inline constexpr std::string_view EndlessLoop = "M103";      // while True with no break
+inline constexpr std::string_view LooksLikeCommand = "M104"; // a variable named like a command
+
 } // namespace rcl::codes

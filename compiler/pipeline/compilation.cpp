@@ -5,11 +5,17 @@ namespace rcl {
 Compilation::Compilation(SourceText source, CompileOptions options)
     : source_(std::move(source)),
       commands_(options.commands ? options.commands : &CommandTable::builtin()),
-      parse_(rcl::parse(source_, *commands_)) {
+      parse_(rcl::parse(source_, *commands_)),
+      cfg_(ControlFlowGraph::build(parse_.tree.root())),
+      semantics_(analyse(source_, parse_.tree.root(), *commands_, options.warnings)) {
+  // Every phase runs on every program (spec section 6); each skips what an earlier phase
+  // already reported.
   DiagnosticCap cap(options.maxDiagnostics);
-  for (const Diagnostic& d : parse_.diagnostics) {
-    if (options.warnings || d.severity != Severity::Warning) {
-      cap.add(d);
+  for (const auto* list : {&parse_.diagnostics, &semantics_.diagnostics}) {
+    for (const Diagnostic& d : *list) {
+      if (options.warnings || d.severity != Severity::Warning) {
+        cap.add(d);
+      }
     }
   }
   omitted_ = cap.omitted();

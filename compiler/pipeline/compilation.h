@@ -6,9 +6,11 @@
 #include <memory>
 #include <vector>
 
+#include "cfg/cfg.h"
 #include "diagnostics/diagnostic.h"
 #include "grammar/command_table.h"
 #include "parser/parser.h"
+#include "sema/analyzer.h"
 #include "source/source_text.h"
 
 namespace rcl {
@@ -26,6 +28,9 @@ public:
   const SourceText& source() const { return source_; }
   const CommandTable& commands() const { return *commands_; }
   const ParseResult& parse() const { return parse_; }
+  const Node* program() const { return parse_.tree.root(); }
+  const ControlFlowGraph& cfg() const { return cfg_; }
+  const SemanticModel& semantics() const { return semantics_; }
   /// All diagnostics of every phase, sorted by position.
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
   /// Diagnostics beyond CompileOptions::maxDiagnostics, counted but not kept.
@@ -36,6 +41,8 @@ private:
   SourceText source_;
   const CommandTable* commands_;
   ParseResult parse_;
+  ControlFlowGraph cfg_;
+  SemanticModel semantics_;
   std::vector<Diagnostic> diagnostics_;
   DiagnosticCounts omitted_;
 };

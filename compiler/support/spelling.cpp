@@ -40,6 +40,9 @@ size_t editDistance(std::string_view a, std::string_view b, size_t limit) {
 
 std::optional<std::string> closestMatch(std::string_view word,
                                         std::span<const std::string> candidates) {
+  if (word.size() < 3) {
+    return std::nullopt; // 'x' for 'y' is a guess, not a suggestion
+  }
   const size_t limit = word.size() <= 4 ? 1 : word.size() <= 8 ? 2 : 3;
   std::optional<std::string> best;
   size_t bestDistance = limit + 1;

@@ -1,0 +1,55 @@
+#pragma once
+// Semantic analysis (spec section 6): definite assignment, types, constant ranges,
+// prerequisites, operators, loops; and the warnings. Every error in one pass.
+//
+// The analysis is an abstract interpretation of the structured program, which is the CFG's
+// own shape: a branch analyses each arm from the state before it and joins the arms; a loop
+// joins the state before it with the state after one pass of its body (a body may run zero
+// times), then analyses the body once more from that joined head and reports there. States
+// are one slot per variable with an undo log, so an arm costs what it changes, not the number
+// of variables: a 100k-line program is analysed in linear time and memory.
+//
+// Decisions the spec leaves open, written down:
+// - "undeclared" means the name is never assigned anywhere in the program; a name assigned
+//   somewhere, but not on every path to a use, "may be undefined" (M002), and a name assigned
+//   only after its use is "used before it is assigned" (also M002).
+// - `while True:` has no exit through its condition, so code after it without a `break` is
+//   unreachable (M102) and the loop gets M103. No other condition is evaluated.
+// - A tuple holds numbers (spec section 4): another element type is M006.
+// - Unreachable statements get one M102 per run of them and are not analysed further.
+// - M104 warns about a variable whose name differs from a command's only in case or is one of
+//   its aliases (`Goto = 1;`, `pick_up = "cup";`): an LLM that writes it meant the command.
+// - Blocks nested deeper than kMaxNesting are reported once (M009) and not analysed.
+
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "diagnostics/diagnostic.h"
+#include "grammar/command_table.h"
+#include "parser/ast.h"
+#include "sema/types.h"
+#include "source/source_text.h"
+
+namespace rcl {
+
+struct VariableInfo {
+  std::string_view name;
+  std::vector<TextRange> definitions; // assignment targets and for variables
+  std::vector<TextRange> uses;
+  Type type; // the join over every definition
+};
+
+struct SemanticModel {
+  std::vector<Diagnostic> diagnostics;
+  std::vector<VariableInfo> variables; // in order of first appearance
+  /// What the analysis knew at each Name node (a use or a definition).
+  std::unordered_map<const Node*, Type> nameTypes;
+};
+
+inline constexpr size_t kMaxNesting = 100;
+
+SemanticModel analyse(const SourceText& source, const Node* program, const CommandTable& commands,
+                      bool warnings = true);
+
+} // namespace rcl

@@ -1,0 +1,69 @@
+#pragma once
+// Static types of RCL values (spec section 4) and what the analysis knows of a value: its type
+// and, when constant propagation found one, its constant.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "grammar/command_table.h"
+
+namespace rcl {
+
+struct Type {
+  ValueType kind = ValueType::Unknown;
+  uint8_t length = 0;                       // Tuple: how many elements
+  ValueType element = ValueType::Unknown;   // List: the join of its elements' kinds
+  uint8_t elementLength = 0;                // List of tuples: their length
+
+  static Type unknown() { return {}; }
+  static Type of(ValueType kind) { return {kind, 0, ValueType::Unknown, 0}; }
+  static Type tuple(size_t length) {
+    return {ValueType::Tuple, static_cast<uint8_t>(length > 255 ? 255 : length), ValueType::Number, 0};
+  }
+  static Type list(ValueType element, uint8_t elementLength = 0) {
+    return {ValueType::List, 0, element, elementLength};
+  }
+  /// The type of one element of a list of this type.
+  Type elementType() const {
+    return element == ValueType::Tuple ? tuple(elementLength) : of(element);
+  }
+
+  bool isUnknown() const { return kind == ValueType::Unknown; }
+  /// A tuple of three numbers or a position: what goto and set_end take as one argument.
+  bool holdsThreeNumbers() const {
+    return kind == ValueType::Position || (kind == ValueType::Tuple && length == 3);
+  }
+  /// "a number", "a tuple of 2 numbers", "a list of strings", "a position".
+  std::string describe() const;
+  friend bool operator==(const Type&, const Type&) = default;
+};
+
+/// The type of a variable whose reaching definitions have types a and b.
+Type join(const Type& a, const Type& b);
+ValueType joinKinds(ValueType a, ValueType b);
+
+/// A value as far as the analysis knows it: always a type, sometimes a constant.
+struct Value {
+  Type type;
+  std::optional<double> number;
+  std::optional<std::string> string;
+  std::optional<bool> boolean;
+  /// For a tuple: each element's constant, where known.
+  std::vector<std::optional<double>> elements;
+  /// The value came from an expression that holds an error already reported.
+  bool poisoned = false;
+
+  static Value unknown() { return {}; }
+  bool isConstant() const { return number || string || boolean; }
+  friend bool operator==(const Value&, const Value&) = default;
+};
+
+/// Join for constant propagation: equal constants stay, different ones become non-constant.
+Value join(const Value& a, const Value& b);
+
+/// A number as RCL prints it in messages: 0.9, 3, -360.
+std::string formatNumber(double value);
+
+} // namespace rcl
