@@ -1,0 +1,204 @@
+#include "world/world_loader.h"
+
+#include "world/file_io.h"
+#include "world/load_error.h"
+#include "world/map_loader.h"
+#include "world/octomap_loader.h"
+#include "world/urdf_loader.h"
+#include "world/yaml_fields.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+
+namespace rcl::verifier {
+namespace {
+
+std::string formatNumber(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+/// A path field: resolved against the world file, and the file must exist.
+std::filesystem::path referencedFile(const detail::Fields& fields,
+                                     const std::filesystem::path& world, std::string_view key) {
+  const YAML::Node node = fields.require(key);
+  std::filesystem::path target = detail::resolveRelativeTo(world, fields.text(key));
+  detail::requireReferencedFile(world, fields.path(key), target, detail::lineOf(node));
+  return target;
+}
+
+RobotSpec readRobot(const detail::Fields& top, const std::filesystem::path& worldFile) {
+  const detail::Fields robot(top.file(), top.require("robot"), "robot");
+  robot.rejectUnknown(
+      {"urdf", "base_link", "arm", "gripper_joint", "footprint_margin", "lidar_range"});
+  RobotSpec spec;
+  spec.urdf = referencedFile(robot, worldFile, "urdf");
+  spec.baseLink = robot.textOr("base_link", kDefaultBaseLink);
+  const detail::Fields arm(top.file(), robot.require("arm"), "robot.arm");
+  arm.rejectUnknown({"root", "tip"});
+  spec.armRoot = arm.text("root");
+  spec.armTip = arm.text("tip");
+  spec.gripperJoint = robot.text("gripper_joint");
+  spec.footprintMargin = robot.nonNegativeNumberOr("footprint_margin", kDefaultFootprintMargin);
+  if (const auto range = robot.find("lidar_range")) {
+    spec.lidarRange =
+        detail::toNumber(*range, top.file(), robot.path("lidar_range"), "a positive number");
+    if (spec.lidarRange <= 0) {
+      robot.fail("lidar_range", "expected a positive number, got " + formatNumber(spec.lidarRange),
+                 *range);
+    }
+  }
+  spec.specFile = worldFile;
+  spec.fieldPrefix = "robot";
+  return spec;
+}
+
+Pose2D readStart(const detail::Fields& top) {
+  const detail::Fields start(top.file(), top.require("start"), "start");
+  start.rejectUnknown({"x", "y", "yaw"});
+  const double yawDegrees = start.numberOr("yaw", 0.0);
+  const double yaw = std::remainder(yawDegrees * std::numbers::pi / 180.0, 2 * std::numbers::pi);
+  return {start.number("x"), start.number("y"), yaw};
+}
+
+std::vector<WorldObject> readObjects(const detail::Fields& top) {
+  std::vector<WorldObject> objects;
+  const auto list = top.find("objects");
+  if (!list) {
+    return objects;
+  }
+  if (!list->IsSequence()) {
+    top.fail("objects", "expected a list of objects, got " + detail::describe(*list), *list);
+  }
+  std::map<std::string, std::size_t, std::less<>> seen;
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const YAML::Node item = (*list)[i];
+    const std::string prefix = "objects[" + std::to_string(i) + "]";
+    const detail::Fields fields(top.file(), item, prefix);
+    fields.rejectUnknown({"name", "x", "y", "z", "size", "visible"});
+    WorldObject object;
+    object.name = fields.text("name");
+    if (const auto [it, inserted] = seen.emplace(object.name, i); !inserted) {
+      fields.fail("name",
+                  "duplicate object name '" + object.name + "' (also objects[" +
+                      std::to_string(it->second) + "])",
+                  fields.require("name"));
+    }
+    object.x = fields.number("x");
+    object.y = fields.number("y");
+    object.z = fields.number("z");
+    const std::vector<double> size = fields.numbers("size", 3, "[sx, sy, sz]");
+    if (*std::min_element(size.begin(), size.end()) <= 0) {
+      fields.fail("size",
+                  "sizes must be positive, got [" + formatNumber(size[0]) + ", " +
+                      formatNumber(size[1]) + ", " + formatNumber(size[2]) + "]",
+                  fields.require("size"));
+    }
+    object.sizeX = size[0];
+    object.sizeY = size[1];
+    object.sizeZ = size[2];
+    object.visible = fields.boolean("visible", true);
+    objects.push_back(std::move(object));
+  }
+  return objects;
+}
+
+std::vector<std::string> readUserInputs(const detail::Fields& top) {
+  std::vector<std::string> inputs;
+  const auto list = top.find("user_inputs");
+  if (!list) {
+    return inputs;
+  }
+  if (!list->IsSequence()) {
+    top.fail("user_inputs", "expected a list of strings, got " + detail::describe(*list), *list);
+  }
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    const YAML::Node item = (*list)[i];
+    if (!item.IsScalar()) {
+      throw LoadError(top.file(), "user_inputs[" + std::to_string(i) + "]",
+                      "expected a string, got " + detail::describe(item), detail::lineOf(item));
+    }
+    inputs.push_back(item.Scalar());
+  }
+  return inputs;
+}
+
+void requireStartOnMap(const detail::Fields& top, const OccupancyGrid& map, const Pose2D& start) {
+  if (map.worldToCell({start.x, start.y})) {
+    return;
+  }
+  double minX = INFINITY, minY = INFINITY, maxX = -INFINITY, maxY = -INFINITY;
+  for (const Point2 corner :
+       {Point2{0, 0}, Point2{static_cast<double>(map.width()), 0},
+        Point2{0, static_cast<double>(map.height())},
+        Point2{static_cast<double>(map.width()), static_cast<double>(map.height())}}) {
+    const Point2 world = map.gridToWorld(corner);
+    minX = std::min(minX, world.x);
+    maxX = std::max(maxX, world.x);
+    minY = std::min(minY, world.y);
+    maxY = std::max(maxY, world.y);
+  }
+  top.fail("start",
+           "(" + formatNumber(start.x) + ", " + formatNumber(start.y) +
+               ") is outside the map, which spans x " + formatNumber(minX) + " .. " +
+               formatNumber(maxX) + ", y " + formatNumber(minY) + " .. " + formatNumber(maxY),
+           top.require("start"));
+}
+
+} // namespace
+
+const WorldObject* World::findObject(std::string_view name) const {
+  const auto it = std::find_if(objects.begin(), objects.end(),
+                               [&](const WorldObject& object) { return object.name == name; });
+  return it == objects.end() ? nullptr : &*it;
+}
+
+World loadWorld(const std::filesystem::path& worldFile) {
+  const std::string file = detail::displayPath(worldFile);
+  const YAML::Node root = detail::loadYamlMapping(worldFile, kMaxWorldYamlBytes);
+  const detail::Fields top(file, root, "");
+  top.rejectUnknown({"map", "truth", "octomap", "robot", "start", "objects", "user_inputs"});
+
+  // Every field is checked before any named file is read, so a typo is reported first.
+  const std::filesystem::path mapPath = referencedFile(top, worldFile, "map");
+  std::optional<std::filesystem::path> truthPath;
+  if (top.find("truth")) {
+    truthPath = referencedFile(top, worldFile, "truth");
+  }
+  std::optional<std::filesystem::path> octomapPath;
+  if (top.find("octomap")) {
+    octomapPath = referencedFile(top, worldFile, "octomap");
+  }
+  const RobotSpec spec = readRobot(top, worldFile);
+  const Pose2D start = readStart(top);
+  std::vector<WorldObject> objects = readObjects(top);
+  std::vector<std::string> userInputs = readUserInputs(top);
+
+  World world;
+  world.file = worldFile;
+  world.mapMetadata = loadMapMetadata(mapPath);
+  world.map = loadMapImage(world.mapMetadata);
+  if (truthPath) {
+    world.truthMetadata = loadMapMetadata(*truthPath);
+    world.truth = loadMapImage(world.truthMetadata);
+    world.hasSeparateTruth = true;
+  } else {
+    world.truthMetadata = world.mapMetadata;
+    world.truth = world.map; // shares the cells until one is written
+  }
+  requireStartOnMap(top, world.map, start);
+  if (octomapPath) {
+    world.octomap = loadOctomap(*octomapPath);
+  }
+  world.robot = loadRobotModel(spec);
+  world.start = start;
+  world.objects = std::move(objects);
+  world.userInputs = std::move(userInputs);
+  return world;
+}
+
+} // namespace rcl::verifier
