@@ -212,7 +212,7 @@ void Analyzer::joinInto(size_t base, const std::vector<Delta>& paths, const std:
 
 void Analyzer::block(const Node* b, size_t depth) {
   if (depth > kMaxNesting) {
-    if (!reportedNesting_) {
+    if (!reportedNesting_ && reporting_) {
       reportedNesting_ = true;
       report(codes::NestedTooDeeply, b->range.empty() ? b->range : TextRange{b->range.begin, b->range.begin + 1},
              "blocks are nested more than " + std::to_string(kMaxNesting) +
@@ -377,6 +377,8 @@ void Analyzer::loop(const Node* s, size_t depth) {
   const size_t base = log_.size();
   const CommandState before = ran_;
   const bool wasReporting = reporting_;
+  const std::string why = "when the " + std::string(isFor ? "'for'" : "'while'") + " loop on line " +
+                          std::to_string(line(s->range.begin)) + " runs zero times";
 
   // Pass 1, quiet: one run of the body from the state before the loop.
   if (wasReporting) {
@@ -392,24 +394,23 @@ void Analyzer::loop(const Node* s, size_t depth) {
     ran_ = before;
     alive_ = true;
     paths.push_back({{}, before, true}); // zero runs
-    joinInto(base, paths, "");
-    ran_ = before; // what the body runs does not count before it has run
+    joinInto(base, paths, why); // the loop head: before the loop, or after any pass of it
     alive_ = true;
     reporting_ = true;
   }
   // Pass 2: the body from the loop head, reporting.
   const size_t headBase = log_.size();
-  const Delta head = capture(base);
+  const CommandState head = ran_;
   loops_.push_back({headBase, {}, {}});
   loopBody(s, depth, element);
   Loop done = std::move(loops_.back());
   loops_.pop_back();
   rollback(headBase);
-  ran_ = before;
+  ran_ = head;
   alive_ = true;
   std::vector<Delta> exits;
   if (!endless) {
-    exits.push_back({{}, before, true}); // the condition is false (or the list is empty)
+    exits.push_back({{}, head, true}); // the condition is false (or the list is empty)
   }
   for (Delta& d : done.breaks) {
     exits.push_back(std::move(d));
@@ -424,9 +425,6 @@ void Analyzer::loop(const Node* s, size_t depth) {
     d.hint = "add a 'break' when the task is done, or loop while a condition holds";
     model_.diagnostics.push_back(std::move(d));
   }
-  (void)head;
-  const std::string why = "when the " + std::string(isFor ? "'for'" : "'while'") + " loop on line " +
-                          std::to_string(line(s->range.begin)) + " runs zero times";
   joinInto(headBase, exits, why);
 }
 
