@@ -11,5 +11,11 @@ PROGRAM=examples/programs/fetch_bottle_llm.rcl
 echo "== rclc check $PROGRAM"
 "$RCLC" check "$PROGRAM" || true
 echo
-echo "== rclc check --format llm $PROGRAM  (the feedback an LLM gets)"
-"$RCLC" check --format llm "$PROGRAM" || true
+echo "== rclc feedback $PROGRAM  (the text an LLM gets to repair it)"
+"$RCLC" feedback "$PROGRAM" || true
+echo
+echo "== rclc check examples/programs/fetch_bottle.rcl  (the corrected program)"
+"$RCLC" check examples/programs/fetch_bottle.rcl && echo "no errors"
+echo
+echo "== rclc cfg --format dot examples/programs/fetch_bottle.rcl | head"
+"$RCLC" cfg examples/programs/fetch_bottle.rcl | head -n 12

@@ -56,16 +56,47 @@ target_include_directories(rcl_parser PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE
 target_link_libraries(rcl_parser PUBLIC rcl_lexer rcl_grammar rcl_diagnostics)
 
 # --- the pipeline every tool starts from -----------------------------------------------------
+# --- control-flow graph and semantic analysis ------------------------------------------------
+add_library(rcl_cfg STATIC cfg/cfg_builder.cpp cfg/cfg_export.cpp)
+target_include_directories(rcl_cfg PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rcl_cfg PUBLIC rcl_parser PRIVATE nlohmann_json::nlohmann_json)
+
+add_library(rcl_sema STATIC sema/types.cpp sema/analyzer.cpp)
+target_include_directories(rcl_sema PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rcl_sema PUBLIC rcl_parser rcl_grammar rcl_diagnostics)
+
 add_library(rcl_compiler STATIC pipeline/compilation.cpp)
 target_include_directories(rcl_compiler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rcl_compiler PUBLIC rcl_parser rcl_diagnostics)
+target_link_libraries(rcl_compiler PUBLIC rcl_parser rcl_cfg rcl_sema rcl_diagnostics)
+
+# --- the generation prompt (VeBot Fig. 4(a)), generated from the command table ---------------
+add_library(rcl_prompt STATIC
+  prompt/prompt.cpp
+  prompt/command_section.cpp
+  prompt/environment_section.cpp
+  prompt/examples.cpp
+  prompt/lexical_section.cpp
+  prompt/mistakes.cpp
+  prompt/statement_section.cpp
+  prompt/text.cpp)
+target_include_directories(rcl_prompt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rcl_prompt PUBLIC rcl_grammar rcl_parser)
+
+# --- Python code generation (the module a verified program or segment runs as) -------------
+add_library(rcl_codegen STATIC codegen/python_emitter.cpp codegen/python_literals.cpp)
+target_include_directories(rcl_codegen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rcl_codegen PUBLIC rcl_parser rcl_grammar rcl_source)
 
 # --- rclc ------------------------------------------------------------------------------------
 # CLI11 is expensive to compile (~7 s per file): only main.cpp and the subcommand files see it.
 add_executable(rclc
   driver/main.cpp
   driver/check_command.cpp
+  driver/cfg_command.cpp
+  driver/feedback_command.cpp
+  driver/compile_command.cpp
+  driver/prompt_command.cpp
   driver/source_input.cpp)
 target_include_directories(rclc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rclc PRIVATE RCL_VERSION="${RCL_VERSION_STRING}")
-target_link_libraries(rclc PRIVATE rcl_compiler rcl_diagnostics CLI11::CLI11)
+target_link_libraries(rclc PRIVATE rcl_compiler rcl_codegen rcl_prompt rcl_diagnostics CLI11::CLI11)

@@ -15,5 +15,9 @@ namespace rcl::driver {
 using Runner = std::function<int()>;
 
 Runner addCheckCommand(CLI::App& app);
+Runner addCfgCommand(CLI::App& app);
+Runner addFeedbackCommand(CLI::App& app);
+Runner addCompileCommand(CLI::App& app);
+Runner addPromptCommand(CLI::App& app);
 
 } // namespace rcl::driver

@@ -10,6 +10,10 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<rcl::driver::Runner> runners;
   runners.push_back(rcl::driver::addCheckCommand(app));
+  runners.push_back(rcl::driver::addCfgCommand(app));
+  runners.push_back(rcl::driver::addFeedbackCommand(app));
+  runners.push_back(rcl::driver::addCompileCommand(app));
+  runners.push_back(rcl::driver::addPromptCommand(app));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

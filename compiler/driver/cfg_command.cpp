@@ -1,0 +1,57 @@
+// rclc cfg FILE [--format dot|json]: the control-flow graph the runtime verifier walks.
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+
+#include "diagnostics/render.h"
+#include "driver/commands.h"
+#include "driver/source_input.h"
+#include "pipeline/compilation.h"
+
+namespace rcl::driver {
+
+namespace {
+
+struct CfgOptions {
+  std::string file;
+  std::string format = "dot";
+};
+
+int runCfg(const CfgOptions& options) {
+  InputError error;
+  auto source = readSource(options.file, error);
+  if (!source) {
+    std::cerr << "rclc: " << error.message << "\n";
+    return 2;
+  }
+  const Compilation compilation(std::move(*source));
+  // The graph of a program with errors is still printed (statements with errors are in it),
+  // but the errors go to stderr and the exit status says so.
+  if (compilation.hasErrors()) {
+    std::cerr << renderHuman(FileDiagnostics{compilation.source(), compilation.diagnostics(),
+                                             compilation.omitted()});
+  }
+  if (options.format == "json") {
+    std::cout << cfgToJson(compilation.cfg(), compilation.source());
+  } else {
+    std::cout << cfgToDot(compilation.cfg(), compilation.source());
+  }
+  return compilation.hasErrors() ? 1 : 0;
+}
+
+} // namespace
+
+Runner addCfgCommand(CLI::App& app) {
+  auto options = std::make_shared<CfgOptions>();
+  CLI::App* cfg = app.add_subcommand(
+      "cfg", "Print the control-flow graph of an RCL program (Graphviz DOT or JSON)");
+  cfg->add_option("file", options->file, "RCL file ('-' reads standard input)")->required();
+  cfg->add_option("--format,-f", options->format, "Output format")
+      ->check(CLI::IsMember({"dot", "json"}))
+      ->capture_default_str();
+  cfg->footer("Render the DOT with Graphviz: rclc cfg prog.rcl | dot -Tsvg > cfg.svg\n"
+              "The JSON format is described in docs/cfg.md.");
+  return [cfg, options]() { return cfg->parsed() ? runCfg(*options) : -1; };
+}
+
+} // namespace rcl::driver

@@ -1,0 +1,29 @@
+#pragma once
+// Small text helpers of the prompt generator: numbers and strings exactly as RCL writes them,
+// independent of the C++ locale, so the prompt is the same bytes everywhere.
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace rcl::prompt {
+
+/// A number as an RCL literal with at most `maxDecimals` decimals, trailing zeros dropped:
+/// 0.5, 90, -1.25 (never "-0" and never an exponent).
+std::string formatNumber(double value, int maxDecimals = 3);
+
+/// `text` as an RCL string literal: "kitchen \"table\"". Characters RCL cannot escape (other
+/// control characters) are dropped, so the literal always stays on one line.
+std::string stringLiteral(std::string_view text);
+
+/// A unit of the command table in words: m -> metres, deg -> degrees, s -> seconds.
+std::string unitWord(std::string_view unit);
+
+/// "a", "a and b", "a, b and c".
+std::string joinWords(const std::vector<std::string>& words,
+                      std::string_view lastSeparator = " and ");
+
+/// `text` with each element on its own line, every line prefixed by `indent`.
+std::string indentLines(std::string_view text, std::string_view indent);
+
+} // namespace rcl::prompt
