@@ -20,25 +20,58 @@ std::string_view toString(Op op) {
   return names[static_cast<size_t>(op)];
 }
 
-// A bump allocator: nodes and child arrays are carved from 64 KiB blocks and freed together.
+// A bump allocator: nodes and child arrays are carved from 256 KiB blocks and freed together.
+// Freed blocks go back to a small per-thread pool: the language server re-parses on every
+// keystroke, and fresh memory costs a page fault per 4 KiB (a third of the parse time of a
+// 100k-line program when measured without the pool).
+namespace {
+
+constexpr size_t kBlockSize = 256 * 1024;
+constexpr size_t kPooledBlocks = 128; // at most 32 MiB kept for reuse
+
+using Block = std::unique_ptr<std::byte[]>;
+
+std::vector<Block>& blockPool() {
+  thread_local std::vector<Block> pool;
+  return pool;
+}
+
+Block takeBlock() {
+  auto& pool = blockPool();
+  if (pool.empty()) {
+    return std::make_unique_for_overwrite<std::byte[]>(kBlockSize); // no zeroing
+  }
+  Block block = std::move(pool.back());
+  pool.pop_back();
+  return block;
+}
+
+} // namespace
+
 struct SyntaxTree::Arena {
-  static constexpr size_t kBlockSize = 64 * 1024;
-  std::vector<std::unique_ptr<std::byte[]>> blocks;
+  std::vector<Block> blocks;
+  std::vector<Block> oversized; // single requests larger than a block
   size_t used = kBlockSize;
   std::deque<std::string> strings;
 
+  ~Arena() {
+    auto& pool = blockPool();
+    for (Block& block : blocks) {
+      if (pool.size() < kPooledBlocks) {
+        pool.push_back(std::move(block));
+      }
+    }
+  }
+
   void* allocate(size_t size, size_t align) {
+    if (size > kBlockSize) {
+      oversized.push_back(std::make_unique_for_overwrite<std::byte[]>(size));
+      return oversized.back().get();
+    }
     used = (used + align - 1) & ~(align - 1);
     if (used + size > kBlockSize) {
-      const size_t blockSize = std::max(kBlockSize, size);
-      blocks.push_back(std::make_unique_for_overwrite<std::byte[]>(blockSize)); // no zeroing
+      blocks.push_back(takeBlock());
       used = 0;
-      if (blockSize > kBlockSize) {
-        // An oversized request gets a block of its own; the next request starts a fresh one.
-        void* p = blocks.back().get();
-        used = kBlockSize;
-        return p;
-      }
     }
     void* p = blocks.back().get() + used;
     used += size;
