@@ -21,11 +21,17 @@ struct LexResult {
   std::vector<Diagnostic> diagnostics;
 };
 
-/// The lexer keeps at most this many diagnostics and then adds one S099 "too many lexical
-/// errors"; scanning and the TokenHasError flags go on to the end, so a hostile input (a binary
-/// file, a UTF-16 file) costs bounded memory.
+/// The lexer keeps at most this many diagnostics and then adds one S099 info at the end of the
+/// file, "too many lexical errors: N more not shown"; scanning and the TokenHasError flags go on
+/// to the end, so a hostile input (a binary file, a UTF-16 file) costs bounded memory.
 inline constexpr size_t kMaxLexDiagnostics = 10000;
 
 LexResult lex(const SourceText& source, const CommandTable& commands = CommandTable::builtin());
+
+/// The same, into `out`, whose previous contents are replaced but whose capacity is reused: for
+/// callers that lex again and again (the language server on every edit, benchmarks), where
+/// fresh pages for a large token vector cost more than the scan.
+void lexInto(const SourceText& source, LexResult& out,
+             const CommandTable& commands = CommandTable::builtin());
 
 } // namespace rcl

@@ -5,3 +5,7 @@ find_package(benchmark REQUIRED)
 add_executable(rcl-bench-frontend frontend_bench.cpp)
 target_link_libraries(rcl-bench-frontend PRIVATE rcl_compiler rcl_program_generator
                       benchmark::benchmark_main)
+
+# The hand-written lexer against a re2c scanner of the same token classes (built on request:
+# ninja rcl-lexer-bench; see tests/bench/lexer/README.md).
+add_subdirectory(lexer)

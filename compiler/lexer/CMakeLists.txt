@@ -1,0 +1,3 @@
+add_library(rcl_lexer STATIC lexer.cpp literals.cpp)
+target_include_directories(rcl_lexer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(rcl_lexer PUBLIC rcl_grammar rcl_diagnostics)

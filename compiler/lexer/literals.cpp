@@ -1,0 +1,168 @@
+#include "lexer/literals.h"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <system_error>
+
+namespace rcl {
+
+namespace {
+
+bool isDigit(char c) {
+  return c >= '0' && c <= '9';
+}
+
+// The curly quotes the lexer accepts as string delimiters after reporting them (U+2018, U+2019,
+// U+201C, U+201D, U+201E): all are E2 80 xx in UTF-8.
+bool isCurlyQuote(std::string_view text, size_t i, bool* isDouble) {
+  if (i + 3 > text.size() || text[i] != '\xE2' || text[i + 1] != '\x80') {
+    return false;
+  }
+  switch (static_cast<unsigned char>(text[i + 2])) {
+  case 0x98:
+  case 0x99:
+    *isDouble = false;
+    return true;
+  case 0x9C:
+  case 0x9D:
+  case 0x9E:
+    *isDouble = true;
+    return true;
+  default:
+    return false;
+  }
+}
+
+std::string curlyStringValue(std::string_view text, bool isDouble) {
+  std::string_view contents = text.substr(3);
+  const char straight = isDouble ? '"' : '\'';
+  bool closerIsDouble = false;
+  if (!contents.empty() && contents.back() == straight) {
+    contents.remove_suffix(1);
+  } else if (contents.size() >= 3 && isCurlyQuote(contents, contents.size() - 3, &closerIsDouble) &&
+             closerIsDouble == isDouble) {
+    contents.remove_suffix(3);
+  }
+  return std::string(contents);
+}
+
+} // namespace
+
+size_t numberPrefixLength(std::string_view text) {
+  size_t i = 0;
+  while (i < text.size() && isDigit(text[i])) {
+    ++i;
+  }
+  const size_t integerDigits = i;
+  if (i < text.size() && text[i] == '.') {
+    size_t j = i + 1;
+    while (j < text.size() && isDigit(text[j])) {
+      ++j;
+    }
+    if (integerDigits > 0 || j > i + 1) {
+      return j;
+    }
+  }
+  return integerDigits;
+}
+
+double numberValue(std::string_view tokenText) {
+  const size_t length = numberPrefixLength(tokenText);
+  if (length == 0) {
+    return 0.0;
+  }
+  double value = 0.0;
+  const auto [ptr, error] =
+      std::from_chars(tokenText.data(), tokenText.data() + length, value, std::chars_format::fixed);
+  if (error == std::errc::result_out_of_range) {
+    // Too many digits for a double: a non-zero integer part overflows, a zero one underflows.
+    for (size_t i = 0; i < length && tokenText[i] != '.'; ++i) {
+      if (tokenText[i] != '0') {
+        return std::numeric_limits<double>::infinity();
+      }
+    }
+    return 0.0;
+  }
+  return error == std::errc() ? value : 0.0;
+}
+
+std::string stringValue(std::string_view tokenText) {
+  bool isDouble = false;
+  if (isCurlyQuote(tokenText, 0, &isDouble)) {
+    return curlyStringValue(tokenText, isDouble);
+  }
+  if (tokenText.empty() || (tokenText[0] != '"' && tokenText[0] != '\'')) {
+    return std::string(tokenText);
+  }
+  const char quote = tokenText[0];
+  std::string out;
+  out.reserve(tokenText.size());
+  for (size_t i = 1; i < tokenText.size(); ++i) {
+    const char c = tokenText[i];
+    if (c == quote) {
+      break;
+    }
+    if (c != '\\' || i + 1 == tokenText.size()) {
+      out += c;
+      continue;
+    }
+    switch (tokenText[i + 1]) {
+    case '\\':
+      out += '\\';
+      break;
+    case '"':
+      out += '"';
+      break;
+    case '\'':
+      out += '\'';
+      break;
+    case 'n':
+      out += '\n';
+      break;
+    case 't':
+      out += '\t';
+      break;
+    case 'r':
+      out += '\r';
+      break;
+    default:
+      // Unknown escape: keep the backslash; the next character is copied on the next round.
+      out += '\\';
+      continue;
+    }
+    ++i;
+  }
+  return out;
+}
+
+std::string numberText(double value, int maxDecimals) {
+  if (!std::isfinite(value)) {
+    return {};
+  }
+  // The largest double has 309 integer digits; decimals are capped below.
+  char buffer[400];
+  const std::to_chars_result result =
+      maxDecimals < 0
+          ? std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed)
+          : std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed,
+                          maxDecimals > 60 ? 60 : maxDecimals);
+  if (result.ec != std::errc()) {
+    return {};
+  }
+  std::string text(buffer, result.ptr);
+  if (maxDecimals >= 0 && text.find('.') != std::string::npos) {
+    while (text.back() == '0') {
+      text.pop_back();
+    }
+    if (text.back() == '.') {
+      text.pop_back();
+    }
+  }
+  if (text == "-0") {
+    text = "0";
+  }
+  return text;
+}
+
+} // namespace rcl
