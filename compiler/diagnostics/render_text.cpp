@@ -151,7 +151,7 @@ LineColumn PositionMap::at(uint32_t offset) {
       best = &c;
     }
   }
-  Cursor cursor = best != nullptr ? *best : Cursor{line0, source_.lineStart(line0), 1};
+  Cursor cursor = best != nullptr ? *best : Cursor{line0, source_.columnOneOffset(line0), 1};
   const std::string& text = source_.text();
   while (cursor.offset < offset) {
     const uint32_t length = utf8SequenceLength(text, cursor.offset);

@@ -72,11 +72,21 @@ uint32_t SourceText::lineOf(uint32_t offset) const {
   return static_cast<uint32_t>(it - lineStarts_.begin()) - 1;
 }
 
+namespace {
+uint32_t columnStart(const std::string& text, uint32_t line0, uint32_t lineStart) {
+  return line0 == 0 && text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? 3 : lineStart;
+}
+} // namespace
+
+uint32_t SourceText::columnOneOffset(uint32_t line0) const {
+  return columnStart(text_, line0, lineStarts_[line0]);
+}
+
 LineColumn SourceText::lineColumn(uint32_t offset) const {
   offset = std::min(offset, size());
   const uint32_t line0 = lineOf(offset);
   uint32_t column = 1;
-  for (uint32_t i = lineStarts_[line0]; i < offset;) {
+  for (uint32_t i = std::min(offset, columnStart(text_, line0, lineStarts_[line0])); i < offset;) {
     const uint32_t length = utf8SequenceLength(text_, i);
     i += length == 0 ? 1 : length;
     ++column;
@@ -93,7 +103,7 @@ uint32_t SourceText::offsetOf(LineColumn position) const {
   }
   const uint32_t line0 = position.line - 1;
   const uint32_t end = lineEnd(line0);
-  uint32_t i = lineStarts_[line0];
+  uint32_t i = std::min(end, columnStart(text_, line0, lineStarts_[line0]));
   for (uint32_t column = 1; column < position.column && i < end; ++column) {
     const uint32_t length = utf8SequenceLength(text_, i);
     i += length == 0 ? 1 : length;
@@ -105,7 +115,7 @@ uint32_t SourceText::utf16Column(uint32_t offset) const {
   offset = std::min(offset, size());
   const uint32_t line0 = lineOf(offset);
   uint32_t units = 0;
-  for (uint32_t i = lineStarts_[line0]; i < offset;) {
+  for (uint32_t i = std::min(offset, columnStart(text_, line0, lineStarts_[line0])); i < offset;) {
     const uint32_t length = utf8SequenceLength(text_, i);
     units += length == 4 ? 2 : 1;
     i += length == 0 ? 1 : length;
@@ -118,7 +128,7 @@ uint32_t SourceText::offsetOfUtf16(uint32_t line0, uint32_t utf16Column) const {
     return size();
   }
   const uint32_t end = lineEnd(line0);
-  uint32_t i = lineStarts_[line0];
+  uint32_t i = std::min(end, columnStart(text_, line0, lineStarts_[line0]));
   uint32_t units = 0;
   while (i < end) {
     const uint32_t length = utf8SequenceLength(text_, i);

@@ -49,6 +49,9 @@ public:
   uint32_t lineEnd(uint32_t line0) const;
   /// The text of 0-based line `line0` without its line terminator.
   std::string_view lineText(uint32_t line0) const;
+  /// The byte offset of column 1 of 0-based line `line0`: the line start, or just after a
+  /// UTF-8 BOM on the first line (the spec says a BOM is ignored).
+  uint32_t columnOneOffset(uint32_t line0) const;
   /// 0-based line holding `offset` (an offset equal to size() belongs to the last line).
   uint32_t lineOf(uint32_t offset) const;
 
