@@ -19,6 +19,7 @@ foreach(dir ${RCL_TEST_DIRS})
 endforeach()
 
 add_subdirectory(golden)
+add_subdirectory(cli)
 
 if(RCL_BUILD_BENCHMARKS)
   add_subdirectory(bench)
