@@ -96,7 +96,8 @@ add_executable(rclc
   driver/feedback_command.cpp
   driver/compile_command.cpp
   driver/prompt_command.cpp
-  driver/source_input.cpp)
+  driver/source_input.cpp
+  driver/terminal.cpp)
 target_include_directories(rclc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rclc PRIVATE RCL_VERSION="${RCL_VERSION_STRING}")
 target_link_libraries(rclc PRIVATE rcl_compiler rcl_codegen rcl_prompt rcl_diagnostics CLI11::CLI11)

@@ -9,6 +9,7 @@
 #include "diagnostics/render.h"
 #include "driver/commands.h"
 #include "driver/source_input.h"
+#include "driver/terminal.h"
 #include "pipeline/compilation.h"
 
 namespace rcl::driver {
@@ -22,16 +23,6 @@ struct CheckOptions {
   bool noWarnings = false;
 };
 
-bool useColor(const std::string& mode) {
-  if (mode == "always") {
-    return true;
-  }
-  if (mode == "never") {
-    return false;
-  }
-  const char* noColor = std::getenv("NO_COLOR");
-  return ::isatty(STDOUT_FILENO) && (noColor == nullptr || *noColor == '\0');
-}
 
 int runCheck(const CheckOptions& options) {
   std::vector<std::unique_ptr<Compilation>> compilations;

@@ -7,6 +7,7 @@
 #include "diagnostics/render.h"
 #include "driver/commands.h"
 #include "driver/source_input.h"
+#include "driver/terminal.h"
 #include "pipeline/compilation.h"
 
 #include <CLI/CLI.hpp>
@@ -31,16 +32,6 @@ struct CompileCommandOptions {
   bool noWarnings = false;
 };
 
-bool useColor(const std::string& mode) {
-  if (mode == "always") {
-    return true;
-  }
-  if (mode == "never") {
-    return false;
-  }
-  const char* noColor = std::getenv("NO_COLOR");
-  return ::isatty(STDERR_FILENO) && (noColor == nullptr || *noColor == '\0');
-}
 
 bool writeDirectly(const std::string& path, const std::string& text, std::string& problem) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);

@@ -140,16 +140,17 @@ size_t statementEnd(const std::vector<Token>& tokens, size_t from) {
   return last;
 }
 
-/// Counts the arguments written after the command token at `command`.
-size_t countArguments(const std::vector<Token>& tokens, size_t command) {
+/// Counts the comma-separated arguments written from token `from` to the end of the statement,
+/// or, for a call (`insideParens`), to the ')' that closes its argument list.
+size_t countArguments(const std::vector<Token>& tokens, size_t from, bool insideParens) {
   size_t commas = 0;
   bool any = false;
   int depth = 0;
-  for (size_t i = command + 1; i < tokens.size(); ++i) {
+  for (size_t i = from; i < tokens.size(); ++i) {
     const TokenKind k = tokens[i].kind;
-    if (depth == 0 && (k == TokenKind::Semicolon || k == TokenKind::Newline ||
-                       k == TokenKind::EndOfFile || k == TokenKind::Colon ||
-                       k == TokenKind::Dedent)) {
+    if (k == TokenKind::Newline || k == TokenKind::EndOfFile || k == TokenKind::Dedent ||
+        (depth == 0 && (k == TokenKind::Semicolon || k == TokenKind::Colon ||
+                        (insideParens && k == TokenKind::RParen)))) {
       break;
     }
     if (k == TokenKind::LParen || k == TokenKind::LBracket) {
@@ -192,28 +193,7 @@ std::optional<Diagnostic> argumentCount(const SyntaxErrorContext& c) {
                   info.name + " needs its argument in parentheses",
                   "write it as '" + (info.example.empty() ? info.signature() : info.example) + "'");
     }
-    int depth = 0;
-    bool any = false;
-    size_t commas = 0;
-    for (size_t i = *command + 2; i < c.tokens.size(); ++i) {
-      const TokenKind k = c.tokens[i].kind;
-      if (k == TokenKind::RParen && depth == 0) {
-        break;
-      }
-      if (k == TokenKind::Newline || k == TokenKind::EndOfFile || k == TokenKind::Semicolon) {
-        break;
-      }
-      if (k == TokenKind::LParen || k == TokenKind::LBracket) {
-        ++depth;
-      } else if (k == TokenKind::RParen || k == TokenKind::RBracket) {
-        --depth;
-      } else if (k == TokenKind::Comma && depth == 0) {
-        ++commas;
-        continue;
-      }
-      any = true;
-    }
-    got = any || commas ? commas + 1 : 0;
+    got = countArguments(c.tokens, *command + 2, /*insideParens=*/true);
   } else if (info.isQuery && info.shape == CommandShape::Bare &&
              c.tokens[c.at].kind != TokenKind::RParen) {
     // get_objects("x"): the only thing allowed inside the parentheses is nothing.
@@ -223,7 +203,7 @@ std::optional<Diagnostic> argumentCount(const SyntaxErrorContext& c) {
       return std::nullopt;
     }
   } else {
-    got = countArguments(c.tokens, *command);
+    got = countArguments(c.tokens, *command + 1, /*insideParens=*/false);
   }
   const size_t want = info.args.size();
   if (got == want || (info.shape == CommandShape::Pose && got == 1)) {
