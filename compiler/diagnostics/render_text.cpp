@@ -315,6 +315,16 @@ std::string quoted(std::string_view text) {
 std::string describeFix(const SourceText& source, const FixIt& fix) {
   const TextRange range = clampRange(source, fix.range);
   if (range.empty()) {
+    // "slam;\n    " puts a statement on a line of its own: say so rather than show "\n".
+    const size_t lineBreak = fix.newText.find('\n');
+    const uint32_t lineStart = source.lineStart(source.lineOf(range.begin));
+    const bool atLineStart =
+        source.slice({lineStart, range.begin}).find_first_not_of(" \t") == std::string_view::npos;
+    if (atLineStart && lineBreak != std::string::npos && lineBreak > 0 &&
+        fix.newText.find_first_not_of(" \t", lineBreak + 1) == std::string::npos) {
+      return "insert " + quoted(std::string_view(fix.newText).substr(0, lineBreak)) +
+             " on a line of its own";
+    }
     return "insert " + quoted(fix.newText);
   }
   const std::string_view old = source.slice(range);

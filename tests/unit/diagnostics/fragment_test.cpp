@@ -127,6 +127,8 @@ TEST(DescribeFix, SaysTheEditInWords) {
   EXPECT_EQ(render::describeFix(source, {"", {0, 5}, "grasp"}), "replace 'graps' with 'grasp'");
   EXPECT_EQ(render::describeFix(source, {"", {5, 6}, ""}), "remove ' '");
   EXPECT_EQ(render::describeFix(source, {"", {11, 11}, ";\n"}), "insert ';\\n'");
+  // A statement inserted before the first one of a line goes on a line of its own.
+  EXPECT_EQ(render::describeFix(source, {"", {0, 0}, "slam;\n"}), "insert 'slam;' on a line of its own");
 }
 
 } // namespace
