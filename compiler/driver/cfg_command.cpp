@@ -18,13 +18,11 @@ struct CfgOptions {
 };
 
 int runCfg(const CfgOptions& options) {
-  InputError error;
-  auto source = readSource(options.file, error);
-  if (!source) {
-    std::cerr << "rclc: " << error.message << "\n";
+  const auto compiled = compileFile(options.file);
+  if (!compiled) {
     return 2;
   }
-  const Compilation compilation(std::move(*source));
+  const Compilation& compilation = *compiled;
   // The graph of a program with errors is still printed (statements with errors are in it),
   // but the errors go to stderr and the exit status says so.
   if (compilation.hasErrors()) {

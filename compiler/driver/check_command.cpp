@@ -27,17 +27,14 @@ struct CheckOptions {
 int runCheck(const CheckOptions& options) {
   std::vector<std::unique_ptr<Compilation>> compilations;
   bool ioError = false;
+  CompileOptions compileOptions;
+  compileOptions.warnings = !options.noWarnings;
   for (const std::string& path : options.files) {
-    InputError error;
-    auto source = readSource(path, error);
-    if (!source) {
-      std::cerr << "rclc: " << error.message << "\n";
+    if (auto compiled = compileFile(path, compileOptions)) {
+      compilations.push_back(std::move(compiled));
+    } else {
       ioError = true;
-      continue;
     }
-    CompileOptions compileOptions;
-    compileOptions.warnings = !options.noWarnings;
-    compilations.push_back(std::make_unique<Compilation>(std::move(*source), compileOptions));
   }
   std::vector<FileDiagnostics> files;
   bool errors = false;

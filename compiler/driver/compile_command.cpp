@@ -85,15 +85,13 @@ bool writeFile(const std::string& path, const std::string& text, std::string& pr
 }
 
 int runCompile(const CompileCommandOptions& options) {
-  InputError inputError;
-  auto source = readSource(options.file, inputError);
-  if (!source) {
-    std::cerr << "rclc: " << inputError.message << "\n";
-    return 2;
-  }
   CompileOptions compileOptions;
   compileOptions.warnings = !options.noWarnings;
-  const Compilation compilation(std::move(*source), compileOptions);
+  const auto compiled = compileFile(options.file, compileOptions);
+  if (!compiled) {
+    return 2;
+  }
+  const Compilation& compilation = *compiled;
   if (!compilation.diagnostics().empty() || compilation.omitted().errors > 0 ||
       compilation.omitted().warnings > 0) {
     HumanRenderOptions human;

@@ -27,15 +27,13 @@ int runFeedback(const FeedbackOptions& options) {
                  "rclc feedback; run without --world for the compile-time feedback\n";
     return 2;
   }
-  InputError error;
-  auto source = readSource(options.file, error);
-  if (!source) {
-    std::cerr << "rclc: " << error.message << "\n";
-    return 2;
-  }
   CompileOptions compileOptions;
   compileOptions.warnings = !options.noWarnings;
-  const Compilation compilation(std::move(*source), compileOptions);
+  const auto compiled = compileFile(options.file, compileOptions);
+  if (!compiled) {
+    return 2;
+  }
+  const Compilation& compilation = *compiled;
   std::cout << renderLlmFeedback(FileDiagnostics{compilation.source(), compilation.diagnostics(),
                                                  compilation.omitted()});
   return compilation.hasErrors() ? 1 : 0;

@@ -46,4 +46,14 @@ std::optional<SourceText> readSource(const std::string& path, InputError& error)
   return SourceText(path, std::move(text));
 }
 
+std::unique_ptr<Compilation> compileFile(const std::string& path, const CompileOptions& options) {
+  InputError error;
+  auto source = readSource(path, error);
+  if (!source) {
+    std::cerr << "rclc: " << error.message << "\n";
+    return nullptr;
+  }
+  return std::make_unique<Compilation>(std::move(*source), options);
+}
+
 } // namespace rcl::driver

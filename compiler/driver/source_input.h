@@ -2,9 +2,11 @@
 // Reading the program text the user named: a file, or "-" for standard input. I/O problems
 // become one clear message naming the file; the caller exits with status 2.
 
+#include <memory>
 #include <optional>
 #include <string>
 
+#include "pipeline/compilation.h"
 #include "source/source_text.h"
 
 namespace rcl::driver {
@@ -15,5 +17,10 @@ struct InputError {
 
 /// Reads `path` ("-" is standard input, named "<stdin>" in diagnostics).
 std::optional<SourceText> readSource(const std::string& path, InputError& error);
+
+/// Reads and compiles `path`; on an I/O problem prints "rclc: <message>" to stderr and returns
+/// null (the caller exits with status 2). A Compilation is not movable (its tree points into
+/// its source), hence the pointer.
+std::unique_ptr<Compilation> compileFile(const std::string& path, const CompileOptions& options = {});
 
 } // namespace rcl::driver
