@@ -23,6 +23,13 @@ if(RCL_SANITIZE)
   add_link_options(-fsanitize=${RCL_SANITIZE})
 endif()
 
+# ccache, when installed, makes rebuilds in several build directories (presets, sanitizers,
+# fuzzers) share their objects. CCACHE_BASEDIR set to the checkout makes the paths relative.
+find_program(RCL_CCACHE ccache)
+if(RCL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${RCL_CCACHE})
+endif()
+
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 set(RCL_VERSION_STRING ${PROJECT_VERSION})

@@ -7,7 +7,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config python3 git
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev re2c
   libeigen3-dev libfcl-dev libompl-dev liboctomap-dev liburdfdom-dev libpng-dev
-  graphviz
+  graphviz ccache
 )
 
 missing=()
