@@ -9,3 +9,13 @@ target_link_libraries(rcl-bench-frontend PRIVATE rcl_compiler rcl_program_genera
 # The hand-written lexer against a re2c scanner of the same token classes (built on request:
 # ninja rcl-lexer-bench; see tests/bench/lexer/README.md).
 add_subdirectory(lexer)
+
+# Base motion: sweeps and goto on large maps (verifier/motion; tests/bench/motion/README.md).
+if(RCL_BUILD_VERIFIER AND TARGET rcl_motion)
+  add_subdirectory(motion)
+endif()
+
+# Keystroke-to-diagnostics over real stdio (ninja rcl-lsp-keystroke-bench; see lsp/README.md).
+if(RCL_BUILD_LSP)
+  add_subdirectory(lsp)
+endif()

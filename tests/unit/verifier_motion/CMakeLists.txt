@@ -1,0 +1,16 @@
+# Tests of the base motion checks and the planner (verifier/motion), on hand-built maps whose
+# answers are known by construction, on seeded random maps against an independent search, and
+# on the example world (examples/world).
+add_executable(verifier_motion_tests
+  test_maps.cpp
+  sweep_test.cpp
+  footprint_cells_test.cpp
+  clearance_test.cpp
+  planner_test.cpp
+  approach_test.cpp
+  property_test.cpp
+  example_world_test.cpp)
+target_link_libraries(verifier_motion_tests PRIVATE rcl_motion GTest::gtest_main)
+target_compile_definitions(verifier_motion_tests PRIVATE
+  RCL_EXAMPLE_WORLD="${PROJECT_SOURCE_DIR}/examples/world/rcl-world.yaml")
+gtest_discover_tests(verifier_motion_tests DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,93 @@
+#pragma once
+// The (x, y, yaw) lattice the planner searches where the grid alone cannot decide: cell
+// centres times `bins` yaws (so many that one yaw step moves no footprint point more than a
+// cell). Internal to verifier/motion.
+//
+// Why a lattice and not OMPL: the verdict must be complete at grid resolution, and a sampling
+// planner cannot prove that no path exists; a lattice search either finds a path or has
+// exhausted every lattice state reachable from the start, which is the proof. Sampling
+// planners are also not repeatable run to run, and a verifier's verdict must be.
+//
+// Cells clear of the circumscribed disk are one node each ("any yaw": the robot turns freely
+// there); the other cells that pass the inscribed disk get one node per yaw. Edges: a step to
+// one of the eight neighbours at a fixed yaw, or one yaw step in place. Because every lattice
+// position is a cell centre, the cells an edge sweeps are the same for every cell up to a
+// shift: each (yaw, step) has one stencil, computed once with the exact footprint-versus-square
+// test, with the footprint sampled at quarter-cell steps and grown by an eighth of a cell in
+// between (the argument of sweep.h), so an edge whose stencil cells are free is free.
+
+#include "motion/cell_class.h"
+#include "motion/map_cache.h"
+#include "world/footprint.h"
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace rcl::verifier::motion {
+
+struct LatticeNode {
+  Cell cell;
+  int bin = 0; // 0 .. bins-1, or bins for "any yaw"
+  friend bool operator==(const LatticeNode&, const LatticeNode&) = default;
+};
+
+struct LatticeEnd {
+  LatticeNode node;
+  double cost = 0; // the link to the real pose, in cells
+};
+
+struct LatticePath {
+  std::vector<LatticeNode> nodes;     // empty: no path
+  std::optional<LatticeNode> closest; // the expanded node nearest the goal (a repair hint)
+  std::size_t expanded = 0;
+};
+
+class Lattice {
+public:
+  Lattice(const OccupancyGrid& map, const Footprint& footprint, const MapFields& fields,
+          Belief belief);
+
+  int bins() const { return bins_; }
+  int anyYawBin() const { return bins_; }
+  double yawOf(int bin) const; // grid frame
+  /// The two bins on either side of a grid-frame yaw (equal when it is on one).
+  std::pair<int, int> binsAround(double gridYaw) const;
+
+  bool anyYaw(Cell cell) const;
+  bool passable(Cell cell) const; // clear of the inscribed disk: no yaw fits otherwise
+  /// The exact footprint at the cell's centre and bin is free (in this belief).
+  bool poseFree(Cell cell, int bin) const;
+  /// Whether an edge is free, and at which yaw the robot must take it: -1 blocked, bins()
+  /// (anyYawBin) when any yaw will do, else the bin. Turns in place are edges too.
+  int edgeBin(const LatticeNode& from, const LatticeNode& to) const;
+
+  LatticePath search(const std::vector<LatticeEnd>& starts,
+                     const std::vector<LatticeEnd>& goals) const;
+
+  /// The stencils depend only on the footprint, the cell size and the bins, so they are
+  /// shared by every lattice with those (lattice.cpp keeps a few sets) and filled on first use.
+  using Stencil = std::vector<Cell>;
+  struct Stencils;
+
+private:
+  const Stencil& poseStencil(int bin) const;
+  const Stencil& stepStencil(int bin, int direction) const; // direction 0..7
+  const Stencil& turnStencil(int bin) const;                // bin -> bin + 1
+  bool stencilFree(const Stencil& stencil, Cell at) const;
+  Stencil sampled(const std::vector<std::pair<double, double>>& positions,
+                  const std::vector<double>& yaws, bool grow) const;
+  std::vector<LatticeNode> neighbours(const LatticeNode& node) const;
+
+  const OccupancyGrid& map_;
+  const Footprint& footprint_;
+  Footprint grown_;
+  const MapFields& fields_;
+  const Clearance& clearance_;
+  Belief belief_;
+  int bins_;
+  int window_;
+  std::shared_ptr<Stencils> stencils_;
+};
+
+} // namespace rcl::verifier::motion

@@ -1,0 +1,121 @@
+#include "motion/ompl_stage.h"
+
+#include "motion/grid_frame.h"
+#include "motion/sweep.h"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/base/terminationconditions/IterationTerminationCondition.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+namespace rcl::verifier::motion {
+
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+bool free(const SweepResult& r) {
+  return r.verdict == SweepResult::Verdict::Free;
+}
+
+/// OMPL logs to stdout by default, which is the language server's protocol stream; and seeds
+/// from the clock unless told otherwise. Both are set once, before any planner exists.
+void configureOmplOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(20261214);
+  });
+}
+
+/// The map's extent in the map frame (the grid may be rotated by its origin's yaw).
+void mapBounds(const OccupancyGrid& map, double& minX, double& maxX, double& minY, double& maxY) {
+  const Point2 corners[] = {map.gridToWorld({0, 0}), map.gridToWorld({double(map.width()), 0}),
+                            map.gridToWorld({0, double(map.height())}),
+                            map.gridToWorld({double(map.width()), double(map.height())})};
+  minX = maxX = corners[0].x;
+  minY = maxY = corners[0].y;
+  for (const Point2& c : corners) {
+    minX = std::min(minX, c.x);
+    maxX = std::max(maxX, c.x);
+    minY = std::min(minY, c.y);
+    maxY = std::max(maxY, c.y);
+  }
+}
+
+Pose2D poseOf(const ob::State* state) {
+  const auto* s = state->as<ob::SE2StateSpace::StateType>();
+  return {s->getX(), s->getY(), s->getYaw()};
+}
+
+} // namespace
+
+std::optional<std::vector<Pose2D>> omplSe2Path(const OccupancyGrid& map, const Footprint& footprint,
+                                               Pose2D start, Pose2D goal) {
+  configureOmplOnce();
+  auto space = std::make_shared<ob::SE2StateSpace>();
+  double minX, maxX, minY, maxY;
+  mapBounds(map, minX, maxX, minY, maxY);
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, minX);
+  bounds.setHigh(0, maxX);
+  bounds.setLow(1, minY);
+  bounds.setHigh(1, maxY);
+  space->setBounds(bounds);
+
+  og::SimpleSetup setup(space);
+  setup.setStateValidityChecker(
+      [&](const ob::State* state) { return free(checkPose(map, footprint, poseOf(state))); });
+  // OMPL's own edge checks sample at a quarter cell; the sweeps re-check every leg exactly.
+  const double extent = std::max(maxX - minX, maxY - minY);
+  setup.getSpaceInformation()->setStateValidityCheckingResolution(
+      std::clamp(map.resolution() / 4 / std::max(extent, 1e-9), 1e-5, 0.05));
+  setup.setPlanner(std::make_shared<og::RRTConnect>(setup.getSpaceInformation()));
+
+  ob::ScopedState<ob::SE2StateSpace> from(space), to(space);
+  from->setXY(start.x, start.y);
+  from->setYaw(wrapAngle(start.yaw));
+  to->setXY(goal.x, goal.y);
+  to->setYaw(wrapAngle(goal.yaw));
+  setup.setStartAndGoalStates(from, to);
+
+  ob::IterationTerminationCondition iterations(kOmplIterations);
+  if (setup.solve(ob::PlannerTerminationCondition(iterations)) !=
+      ob::PlannerStatus::EXACT_SOLUTION) {
+    return std::nullopt;
+  }
+  og::PathGeometric& found = setup.getSolutionPath();
+  // The planner's motion model: at each waypoint turn in place, then drive at that yaw. Each
+  // piece must pass the sweeps, or the lattice decides instead.
+  std::vector<Pose2D> path{start};
+  Pose2D at = start;
+  for (std::size_t i = 1; i < found.getStateCount(); ++i) {
+    const Pose2D next = i + 1 == found.getStateCount() ? goal : poseOf(found.getState(i));
+    const double turn = wrapAngle(next.yaw - at.yaw);
+    if (std::abs(turn) > 1e-12) {
+      if (!free(sweepRotation(map, footprint, at, turn))) {
+        return std::nullopt;
+      }
+      at.yaw = next.yaw;
+      path.push_back(at);
+    }
+    if (std::hypot(next.x - at.x, next.y - at.y) > 1e-12) {
+      if (!free(sweepSegment(map, footprint, at, {next.x, next.y}))) {
+        return std::nullopt;
+      }
+      at = Pose2D{next.x, next.y, at.yaw};
+      path.push_back(at);
+    }
+  }
+  return path;
+}
+
+} // namespace rcl::verifier::motion

@@ -1,0 +1,448 @@
+#include "motion/planner.h"
+
+#include "motion/footprint_geometry.h"
+#include "motion/grid_frame.h"
+#include "motion/grid_search.h"
+#include "motion/lattice.h"
+#include "motion/ompl_stage.h"
+#include "motion/map_cache.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace rcl::verifier {
+namespace {
+
+using motion::Belief;
+using motion::Lattice;
+using motion::LatticeEnd;
+using motion::LatticeNode;
+using motion::MapFields;
+using motion::Regions;
+
+bool acceptable(SweepResult::Verdict v, Belief belief) {
+  return v == SweepResult::Verdict::Free ||
+         (belief == Belief::Optimistic && v == SweepResult::Verdict::Unknown);
+}
+
+Point2 centreOf(const OccupancyGrid& map, Cell cell) {
+  return map.cellCenter(cell);
+}
+
+// One planning problem: the map, the footprint, the two real poses and the cached fields.
+class Planner {
+public:
+  Planner(const OccupancyGrid& map, const Footprint& footprint, Pose2D start, Pose2D goal)
+      : map_(map), footprint_(footprint), start_(start), goal_(goal),
+        fields_(motion::mapFields(map, motion::circumscribedRadius(footprint),
+                                  motion::inscribedRadius(footprint))),
+        startCell_(map.worldToCellUnbounded({start.x, start.y})),
+        goalCell_(map.worldToCellUnbounded({goal.x, goal.y})) {}
+
+  const MapFields& fields() const { return *fields_; }
+
+  // Lattice ends for the start: translate at the start yaw to a nearby cell centre, then (on
+  // a cell that is not any-yaw) turn to a neighbouring bin.
+  std::vector<LatticeEnd> startEnds(const Lattice& lattice, Belief belief) const {
+    std::vector<LatticeEnd> ends;
+    for (const Cell c : around(startCell_)) {
+      if (!lattice.passable(c)) {
+        continue;
+      }
+      const Point2 centre = centreOf(map_, c);
+      const SweepResult link = sweepSegment(map_, footprint_, start_, centre);
+      if (!acceptable(link.verdict, belief)) {
+        continue;
+      }
+      const double cost = link.safeAmount / map_.resolution();
+      if (lattice.anyYaw(c)) {
+        ends.push_back({{c, lattice.anyYawBin()}, cost});
+        continue;
+      }
+      for (const int bin : binsAround(lattice, start_.yaw)) {
+        const double turn = motion::wrapAngle(mapYaw(lattice, bin) - start_.yaw);
+        const SweepResult rotation =
+            sweepRotation(map_, footprint_, {centre.x, centre.y, start_.yaw}, turn);
+        if (acceptable(rotation.verdict, belief)) {
+          ends.push_back({{c, bin}, cost + std::abs(turn) * fields_->outerCells});
+        }
+      }
+    }
+    return ends;
+  }
+
+  // Lattice ends for the goal: from a nearby cell centre, turn to the goal yaw and translate.
+  std::vector<LatticeEnd> goalEnds(const Lattice& lattice, Belief belief) const {
+    std::vector<LatticeEnd> ends;
+    for (const Cell c : around(goalCell_)) {
+      if (!lattice.passable(c)) {
+        continue;
+      }
+      const Point2 centre = centreOf(map_, c);
+      const SweepResult link =
+          sweepSegment(map_, footprint_, {centre.x, centre.y, goal_.yaw}, {goal_.x, goal_.y});
+      if (!acceptable(link.verdict, belief)) {
+        continue;
+      }
+      const double cost = link.safeAmount / map_.resolution();
+      if (lattice.anyYaw(c)) {
+        ends.push_back({{c, lattice.anyYawBin()}, cost});
+        continue;
+      }
+      for (const int bin : binsAround(lattice, goal_.yaw)) {
+        const double binYaw = mapYaw(lattice, bin);
+        const double turn = motion::wrapAngle(goal_.yaw - binYaw);
+        const SweepResult rotation =
+            sweepRotation(map_, footprint_, {centre.x, centre.y, binYaw}, turn);
+        if (acceptable(rotation.verdict, belief)) {
+          ends.push_back({{c, bin}, cost + std::abs(turn) * fields_->outerCells});
+        }
+      }
+    }
+    return ends;
+  }
+
+  static bool connected(const Regions& regions, const OccupancyGrid& map,
+                        const std::vector<LatticeEnd>& a, const std::vector<LatticeEnd>& b) {
+    for (const LatticeEnd& x : a) {
+      const auto lx = regions.label[map.index(x.node.cell)];
+      for (const LatticeEnd& y : b) {
+        if (lx >= 0 && lx == regions.label[map.index(y.node.cell)]) {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  // Poses of a lattice path: a turn at a node, then a straight move at the edge's yaw.
+  std::vector<Pose2D> poses(const Lattice& lattice, const std::vector<LatticeNode>& nodes) const {
+    std::vector<Pose2D> out{start_};
+    const auto push = [&](Pose2D p) {
+      const Pose2D& last = out.back();
+      if (std::abs(last.x - p.x) > 1e-12 || std::abs(last.y - p.y) > 1e-12 ||
+          std::abs(motion::wrapAngle(last.yaw - p.yaw)) > 1e-12) {
+        out.push_back(p);
+      }
+    };
+    const auto at = [&](const LatticeNode& n, double yaw) {
+      const Point2 c = centreOf(map_, n.cell);
+      return Pose2D{c.x, c.y, yaw};
+    };
+    const int any = lattice.anyYawBin();
+    push(at(nodes.front(), start_.yaw));
+    if (nodes.front().bin != any) {
+      push(at(nodes.front(), mapYaw(lattice, nodes.front().bin)));
+    }
+    for (std::size_t i = 0; i + 1 < nodes.size(); ++i) {
+      const LatticeNode& a = nodes[i];
+      const LatticeNode& b = nodes[i + 1];
+      if (a.cell == b.cell) {
+        push(at(b, mapYaw(lattice, b.bin)));
+        continue;
+      }
+      const int bin = lattice.edgeBin(a, b);
+      const Point2 pa = centreOf(map_, a.cell);
+      const Point2 pb = centreOf(map_, b.cell);
+      const double yaw = bin == any ? std::atan2(pb.y - pa.y, pb.x - pa.x) : mapYaw(lattice, bin);
+      // Merge straight runs: replace the last pose when it was reached by the same move.
+      if (out.size() >= 2) {
+        const Pose2D& p = out[out.size() - 2];
+        const Pose2D& q = out.back();
+        const bool sameYaw = std::abs(motion::wrapAngle(q.yaw - yaw)) < 1e-9 &&
+                             std::abs(motion::wrapAngle(p.yaw - yaw)) < 1e-9;
+        const double cross = (q.x - p.x) * (pb.y - q.y) - (q.y - p.y) * (pb.x - q.x);
+        const double dot = (q.x - p.x) * (pb.x - q.x) + (q.y - p.y) * (pb.y - q.y);
+        if (sameYaw && std::abs(cross) < 1e-12 && dot > 0 && nodes[i].bin == any) {
+          out.back() = at(b, yaw);
+          continue;
+        }
+      }
+      push(at(a, yaw));
+      push(at(b, yaw));
+    }
+    push(at(nodes.back(), goal_.yaw));
+    push(goal_);
+    return out;
+  }
+
+  // The exploration step: walk an optimistic path while it stays valid on the pessimistic
+  // lattice; the last valid node is I*.
+  Pose2D exploreTarget(const std::vector<LatticeNode>& optimisticNodes) const {
+    const Lattice pessimistic(map_, footprint_, *fields_, Belief::Pessimistic);
+    const Lattice optimistic(map_, footprint_, *fields_, Belief::Optimistic);
+    const auto starts = startEnds(pessimistic, Belief::Pessimistic);
+    const auto translate = [&](const LatticeNode& n) {
+      // An any-yaw node of the optimistic lattice is one pessimistically only if the cell is.
+      return LatticeNode{n.cell, n.bin == optimistic.anyYawBin() ? pessimistic.anyYawBin() : n.bin};
+    };
+    const LatticeNode first = translate(optimisticNodes.front());
+    bool startOk = false;
+    for (const LatticeEnd& e : starts) {
+      startOk = startOk || e.node == first;
+    }
+    if (!startOk) {
+      return start_;
+    }
+    std::size_t last = 0;
+    for (std::size_t i = 0; i + 1 < optimisticNodes.size(); ++i) {
+      const LatticeNode next = translate(optimisticNodes[i + 1]);
+      if (!pessimistic.poseFree(next.cell, next.bin) ||
+          pessimistic.edgeBin(translate(optimisticNodes[i]), next) < 0) {
+        break;
+      }
+      last = i + 1;
+    }
+    const LatticeNode n = translate(optimisticNodes[last]);
+    const Point2 c = centreOf(map_, n.cell);
+    double yaw = 0;
+    if (n.bin != pessimistic.anyYawBin()) {
+      yaw = mapYaw(pessimistic, n.bin);
+    } else {
+      // Face the way the path goes on, toward the unknown.
+      const Point2 towards = last + 1 < optimisticNodes.size()
+                                 ? centreOf(map_, optimisticNodes[last + 1].cell)
+                                 : Point2{goal_.x, goal_.y};
+      yaw = std::atan2(towards.y - c.y, towards.x - c.x);
+      if (towards.x == c.x && towards.y == c.y) {
+        yaw = goal_.yaw;
+      }
+    }
+    return {c.x, c.y, yaw};
+  }
+
+  // The reachable any-yaw cell nearest the goal, facing it; the start when none is.
+  Pose2D nearestReachable(const std::vector<LatticeEnd>& starts,
+                          const std::optional<LatticeNode>& latticeClosest,
+                          const Lattice& lattice) const {
+    std::vector<std::int32_t> labels;
+    for (const LatticeEnd& s : starts) {
+      const auto l = fields_->anyYaw.label[map_.index(s.node.cell)];
+      if (l >= 0) {
+        labels.push_back(l);
+      }
+    }
+    const Point2 g = map_.worldToGrid({goal_.x, goal_.y});
+    double best = std::numeric_limits<double>::infinity();
+    std::optional<Cell> bestCell;
+    if (!labels.empty()) {
+      const auto& label = fields_->anyYaw.label;
+      for (std::size_t i = 0; i < label.size(); ++i) {
+        if (label[i] < 0 || std::find(labels.begin(), labels.end(), label[i]) == labels.end()) {
+          continue;
+        }
+        const Cell c = map_.cellAt(i);
+        const double d = std::hypot(c.x + 0.5 - g.x, c.y + 0.5 - g.y);
+        if (d < best) {
+          best = d;
+          bestCell = c;
+        }
+      }
+    }
+    std::optional<double> fixedYaw;
+    if (latticeClosest) {
+      const Cell c = latticeClosest->cell;
+      const double d = std::hypot(c.x + 0.5 - g.x, c.y + 0.5 - g.y);
+      if (d < best) {
+        best = d;
+        bestCell = c;
+        if (latticeClosest->bin != lattice.anyYawBin()) {
+          fixedYaw = mapYaw(lattice, latticeClosest->bin);
+        }
+      }
+    }
+    if (!bestCell) {
+      return start_;
+    }
+    const Point2 c = centreOf(map_, *bestCell);
+    const double facing =
+        (c.x == goal_.x && c.y == goal_.y) ? goal_.yaw : std::atan2(goal_.y - c.y, goal_.x - c.x);
+    return {c.x, c.y, fixedYaw.value_or(facing)};
+  }
+
+  double mapYaw(const Lattice& lattice, int bin) const {
+    return motion::wrapAngle(lattice.yawOf(bin) + map_.origin().yaw);
+  }
+
+private:
+  static std::vector<Cell> around(Cell c) {
+    std::vector<Cell> cells{c}; // the cell under the pose first: its link is the shortest
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if (dx != 0 || dy != 0) {
+          cells.push_back({c.x + dx, c.y + dy});
+        }
+      }
+    }
+    return cells;
+  }
+
+  std::vector<int> binsAround(const Lattice& lattice, double mapFrameYaw) const {
+    const auto [low, high] = lattice.binsAround(mapFrameYaw - map_.origin().yaw);
+    return low == high ? std::vector<int>{low} : std::vector<int>{low, high};
+  }
+
+  const OccupancyGrid& map_;
+  const Footprint& footprint_;
+  Pose2D start_;
+  Pose2D goal_;
+  std::shared_ptr<const MapFields> fields_;
+  Cell startCell_;
+  Cell goalCell_;
+};
+
+std::vector<LatticeNode> asNodes(const std::vector<Cell>& cells, int anyBin) {
+  std::vector<LatticeNode> nodes;
+  nodes.reserve(cells.size());
+  for (const Cell c : cells) {
+    nodes.push_back({c, anyBin});
+  }
+  return nodes;
+}
+
+std::vector<motion::SearchEnd> anyYawEnds(const std::vector<LatticeEnd>& ends, int anyBin) {
+  std::vector<motion::SearchEnd> out;
+  for (const LatticeEnd& e : ends) {
+    if (e.node.bin == anyBin) {
+      out.push_back({e.node.cell, e.cost});
+    }
+  }
+  return out;
+}
+
+void requireFinite(Pose2D p, const char* what) {
+  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.yaw)) {
+    throw std::invalid_argument(std::string("planPath: ") + what + " pose must be finite");
+  }
+}
+
+} // namespace
+
+PlanResult planPath(const OccupancyGrid& map, const Footprint& footprint, Pose2D start,
+                    Pose2D goal) {
+  requireFinite(start, "start");
+  requireFinite(goal, "goal");
+  PlanResult result;
+  result.method = "goal check";
+  if (map.empty() || !map.worldToCell({goal.x, goal.y})) {
+    result.verdict = PlanResult::Verdict::GoalOutsideMap;
+    result.reason = "the goal lies outside the map";
+    return result;
+  }
+  const SweepResult atGoal = checkPose(map, footprint, goal);
+  if (atGoal.verdict == SweepResult::Verdict::OutOfMap) {
+    result.verdict = PlanResult::Verdict::GoalOutsideMap;
+    result.reason = "the footprint at the goal reaches outside the map";
+    return result;
+  }
+  const SweepResult atStart = checkPose(map, footprint, start);
+  if (atStart.verdict != SweepResult::Verdict::Free) {
+    result.verdict = PlanResult::Verdict::Unreachable;
+    result.method = "start check";
+    result.reason =
+        std::string("the start pose is not known free (") + toString(atStart.verdict) + ")";
+    return result;
+  }
+
+  const Planner planner(map, footprint, start, goal);
+  const MapFields& fields = planner.fields();
+  const Lattice pessimistic(map, footprint, fields, Belief::Pessimistic);
+  const auto starts = planner.startEnds(pessimistic, Belief::Pessimistic);
+  const int any = pessimistic.anyYawBin();
+  std::optional<LatticeNode> latticeClosest;
+
+  if (atGoal.verdict == SweepResult::Verdict::Collision) {
+    result.verdict = PlanResult::Verdict::GoalBlocked;
+    result.blockedAt = atGoal.contact;
+    result.reason = "the footprint at the goal overlaps an occupied cell";
+    result.nearestReachable = planner.nearestReachable(starts, std::nullopt, pessimistic);
+    return result;
+  }
+
+  if (atGoal.verdict == SweepResult::Verdict::Free) {
+    const auto goals = planner.goalEnds(pessimistic, Belief::Pessimistic);
+    // 2. any yaw
+    if (Planner::connected(fields.anyYaw, map, starts, goals)) {
+      const auto cells =
+          motion::anyYawPath(fields.anyYawCells, anyYawEnds(starts, any), anyYawEnds(goals, any));
+      if (!cells.empty()) {
+        result.verdict = PlanResult::Verdict::Reachable;
+        result.method = "A*";
+        result.path = planner.poses(pessimistic, asNodes(cells, any));
+        result.reason = "a path clear of the footprint's circumscribed circle";
+        return result;
+      }
+    }
+    // 3 and 4: the inscribed regions, then OMPL (fast, proves only "Reachable"), then the
+    // lattice (complete).
+    if (Planner::connected(fields.inscribed, map, starts, goals)) {
+      if (auto path = motion::omplSe2Path(map, footprint, start, goal)) {
+        result.verdict = PlanResult::Verdict::Reachable;
+        result.method = "OMPL SE2 (RRT-Connect), every leg re-checked by the sweeps";
+        result.path = std::move(*path);
+        result.reason = "a path that needs the right yaw (narrower than the circumscribed "
+                        "circle)";
+        return result;
+      }
+      const auto found = pessimistic.search(starts, goals);
+      latticeClosest = found.closest;
+      if (!found.nodes.empty()) {
+        result.verdict = PlanResult::Verdict::Reachable;
+        result.method = "lattice (x, y, yaw)";
+        result.path = planner.poses(pessimistic, found.nodes);
+        result.reason = "a path that needs the right yaw (narrower than the circumscribed "
+                        "circle)";
+        return result;
+      }
+    }
+  }
+
+  // Through unknown space: the same search with unknown counted as free.
+  const auto& side = fields.optimistic();
+  const Lattice optimistic(map, footprint, fields, Belief::Optimistic);
+  const auto optimisticStarts = planner.startEnds(optimistic, Belief::Optimistic);
+  const auto optimisticGoals = planner.goalEnds(optimistic, Belief::Optimistic);
+  std::vector<LatticeNode> throughUnknown;
+  if (Planner::connected(side.anyYaw, map, optimisticStarts, optimisticGoals)) {
+    throughUnknown = asNodes(motion::anyYawPath(side.anyYawCells, anyYawEnds(optimisticStarts, any),
+                                                anyYawEnds(optimisticGoals, any)),
+                             any);
+  }
+  if (throughUnknown.empty() &&
+      Planner::connected(side.inscribed, map, optimisticStarts, optimisticGoals)) {
+    throughUnknown = optimistic.search(optimisticStarts, optimisticGoals).nodes;
+  }
+  if (!throughUnknown.empty()) {
+    result.verdict = PlanResult::Verdict::GoalUnknown;
+    result.method = "A* through unknown";
+    result.exploreTarget = planner.exploreTarget(throughUnknown);
+    result.reason = atGoal.verdict == SweepResult::Verdict::Unknown
+                        ? "the goal footprint covers unknown cells"
+                        : "the goal is reachable only through unknown cells";
+    return result;
+  }
+  result.verdict = PlanResult::Verdict::Unreachable;
+  result.method = "A* and lattice (x, y, yaw)";
+  result.reason = "no collision-free path for the footprint, even through unknown cells";
+  result.nearestReachable = planner.nearestReachable(starts, latticeClosest, pessimistic);
+  return result;
+}
+
+const char* toString(PlanResult::Verdict verdict) {
+  switch (verdict) {
+  case PlanResult::Verdict::Reachable:
+    return "reachable";
+  case PlanResult::Verdict::GoalOutsideMap:
+    return "goal outside the map";
+  case PlanResult::Verdict::GoalBlocked:
+    return "goal blocked";
+  case PlanResult::Verdict::GoalUnknown:
+    return "goal unknown";
+  case PlanResult::Verdict::Unreachable:
+    return "unreachable";
+  }
+  return "?";
+}
+
+} // namespace rcl::verifier
