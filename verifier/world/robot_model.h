@@ -5,8 +5,10 @@
 #include "world/kinematic_chain.h"
 
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace rcl::verifier {
 
@@ -39,6 +41,41 @@ struct GripperJoint {
   JointLimits limits;                    // bounds set_grip (metres for a prismatic finger)
 };
 
+/// A primitive URDF <collision> shape. Meshes are not kept (see ArmLinkGeometry::skippedMeshes).
+struct CollisionShape {
+  enum class Type : std::uint8_t { Box, Cylinder, Sphere };
+  Type type = Type::Box;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero(); // box: full edge lengths, metres
+  double radius = 0;                              // cylinder, sphere
+  double length = 0;                              // cylinder, along its own z axis
+  /// The shape's pose in the frame it moves with (ArmLinkGeometry::chainJoint).
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+};
+
+/// The collision shapes of one link that moves with the arm, for arm-vs-OctoMap checks.
+/// Links in the chain are listed, and links hanging off them that are not in the chain: through
+/// fixed joints, or through the gripper joint posed at its upper limit (jaws open, as before a
+/// grasp). Other movable side joints are not followed. base_link is never listed: the footprint
+/// check covers it.
+struct ArmLinkGeometry {
+  std::string link; // the URDF link, named in a collision report
+  /// The frame the shapes move with: -1 the arm root, else the child link of
+  /// arm.joints()[chainJoint] (KinematicChain::linkPoses order).
+  int chainJoint = -1;
+  /// Rigidly attached to the tip: moves with the last movable joint (or is a finger). A grasp
+  /// may touch its object with these links (arm_check.h).
+  bool gripper = false;
+  std::vector<CollisionShape> shapes;
+  int skippedMeshes = 0; // <collision> meshes left out: the check cannot see them
+};
+
+/// The collision shapes of a link rigid with the base (base_link and what is fixed to it, such
+/// as a mast, but not the arm), in the base_link frame: what the arm must not run into.
+struct BodyGeometry {
+  std::string link;
+  std::vector<CollisionShape> shapes; // origins in the base_link frame
+};
+
 struct RobotModel {
   std::string name; // <robot name="...">
   std::string baseLink;
@@ -53,6 +90,10 @@ struct RobotModel {
   /// The arm root's pose in the base_link frame, any joints between them at zero.
   Eigen::Isometry3d baseToArmRoot = Eigen::Isometry3d::Identity();
   GripperJoint gripper;
+  /// Collision geometry of the arm's links, root to tip; links without shapes are left out.
+  std::vector<ArmLinkGeometry> armGeometry;
+  /// base_link and the links fixed to it that are not the arm, for arm self-collision checks.
+  std::vector<BodyGeometry> bodyGeometry;
 };
 
 } // namespace rcl::verifier

@@ -8,6 +8,7 @@
 #include <map>
 #include <mutex>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <urdf_parser/urdf_parser.h>
 
@@ -112,6 +113,8 @@ public:
     robot.baseToArmRoot =
         poseInTree(*base).inverse() * poseInTree(*requireLink(spec_.armRoot, "arm.root"));
     robot.gripper = gripper();
+    robot.armGeometry = armGeometry(robot.arm);
+    robot.bodyGeometry = bodyGeometry(*base, robot.arm);
     return robot;
   }
 
@@ -325,6 +328,159 @@ private:
         joint->type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
     gripper.limits = limitsOf(*joint);
     return gripper;
+  }
+
+  /// Every link that moves with the arm and has collision shapes (ArmLinkGeometry in
+  /// robot_model.h says which links count). Unlike the footprint, this never fails: a mesh or a
+  /// degenerate shape on an arm link is left out, so URDFs that loaded before still load.
+  std::vector<ArmLinkGeometry> armGeometry(const KinematicChain& arm) const {
+    const std::vector<ChainJoint>& joints = arm.joints();
+    int lastMovable = -1;
+    std::set<std::string> chainLinks{arm.rootLink()};
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+      chainLinks.insert(joints[i].childLink);
+      if (joints[i].movable()) {
+        lastMovable = static_cast<int>(i);
+      }
+    }
+    std::vector<ArmLinkGeometry> out;
+    for (int frame = -1; frame < static_cast<int>(joints.size()); ++frame) {
+      const std::string& name = frame < 0 ? arm.rootLink() : joints[frame].childLink;
+      const LinkConstSharedPtr link = model_.getLink(name);
+      if (link != nullptr) {
+        addLinkGeometry(*link, frame, frame >= lastMovable, Eigen::Isometry3d::Identity(),
+                        chainLinks, out);
+      }
+    }
+    return out;
+  }
+
+  void addLinkGeometry(const urdf::Link& link, int frame, bool gripperLink,
+                       const Eigen::Isometry3d& offset, const std::set<std::string>& chainLinks,
+                       std::vector<ArmLinkGeometry>& out) const {
+    if (link.name == spec_.baseLink) {
+      return; // the footprint check's job; its subtree (mast, sensors) is not the arm's
+    }
+    ArmLinkGeometry geometry;
+    geometry.link = link.name;
+    geometry.chainJoint = frame;
+    geometry.gripper = gripperLink;
+    std::vector<urdf::CollisionSharedPtr> elements = link.collision_array;
+    if (elements.empty() && link.collision != nullptr) {
+      elements.push_back(link.collision);
+    }
+    for (const urdf::CollisionSharedPtr& element : elements) {
+      if (element == nullptr || element->geometry == nullptr) {
+        continue;
+      }
+      if (std::optional<CollisionShape> shape = primitiveShape(*element->geometry)) {
+        shape->origin = offset * toIsometry(element->origin);
+        geometry.shapes.push_back(*shape);
+      } else if (element->geometry->type == urdf::Geometry::MESH) {
+        ++geometry.skippedMeshes;
+      }
+    }
+    if (!geometry.shapes.empty() || geometry.skippedMeshes > 0) {
+      out.push_back(std::move(geometry));
+    }
+    for (const urdf::JointSharedPtr& joint : link.child_joints) {
+      if (joint == nullptr || chainLinks.count(joint->child_link_name) != 0) {
+        continue; // chain links are visited in chain order, each in its own frame
+      }
+      const LinkConstSharedPtr child = model_.getLink(joint->child_link_name);
+      if (child == nullptr) {
+        continue;
+      }
+      Eigen::Isometry3d childOffset = offset * toIsometry(joint->parent_to_joint_origin_transform);
+      if (joint->name == spec_.gripperJoint && joint->limits != nullptr &&
+          std::isfinite(joint->limits->upper)) {
+        // Open jaws: the widest the fingers get on the way to a grasp.
+        Eigen::Vector3d axis(joint->axis.x, joint->axis.y, joint->axis.z);
+        if (axis.norm() > 1e-12) {
+          axis.normalize();
+          if (joint->type == urdf::Joint::PRISMATIC) {
+            childOffset.translate(axis * joint->limits->upper);
+          } else {
+            childOffset.rotate(Eigen::AngleAxisd(joint->limits->upper, axis));
+          }
+        }
+      } else if (joint->type != urdf::Joint::FIXED) {
+        continue;
+      }
+      addLinkGeometry(*child, frame, gripperLink, childOffset, chainLinks, out);
+    }
+  }
+
+  /// base_link's shapes and those of the links fixed to it, down to (not into) the arm. Like
+  /// armGeometry, never fails: meshes and degenerate shapes are left out.
+  std::vector<BodyGeometry> bodyGeometry(const urdf::Link& base, const KinematicChain& arm) const {
+    std::set<std::string> armLinks{arm.rootLink()};
+    for (const ChainJoint& joint : arm.joints()) {
+      armLinks.insert(joint.childLink);
+    }
+    std::vector<BodyGeometry> out;
+    addBodyGeometry(base, Eigen::Isometry3d::Identity(), armLinks, out);
+    return out;
+  }
+
+  void addBodyGeometry(const urdf::Link& link, const Eigen::Isometry3d& pose,
+                       const std::set<std::string>& armLinks,
+                       std::vector<BodyGeometry>& out) const {
+    BodyGeometry geometry;
+    geometry.link = link.name;
+    std::vector<urdf::CollisionSharedPtr> elements = link.collision_array;
+    if (elements.empty() && link.collision != nullptr) {
+      elements.push_back(link.collision);
+    }
+    for (const urdf::CollisionSharedPtr& element : elements) {
+      if (element == nullptr || element->geometry == nullptr) {
+        continue;
+      }
+      if (std::optional<CollisionShape> shape = primitiveShape(*element->geometry)) {
+        shape->origin = pose * toIsometry(element->origin);
+        geometry.shapes.push_back(*shape);
+      }
+    }
+    if (!geometry.shapes.empty()) {
+      out.push_back(std::move(geometry));
+    }
+    for (const urdf::JointSharedPtr& joint : link.child_joints) {
+      if (joint == nullptr || joint->type != urdf::Joint::FIXED ||
+          armLinks.count(joint->child_link_name) != 0) {
+        continue; // wheels and other moving parts are left out; the arm is checked as the arm
+      }
+      if (const LinkConstSharedPtr child = model_.getLink(joint->child_link_name)) {
+        addBodyGeometry(*child, pose * toIsometry(joint->parent_to_joint_origin_transform),
+                        armLinks, out);
+      }
+    }
+  }
+
+  static std::optional<CollisionShape> primitiveShape(const urdf::Geometry& geometry) {
+    const auto positive = [](double value) { return value > 0 && std::isfinite(value); };
+    CollisionShape shape;
+    switch (geometry.type) {
+    case urdf::Geometry::SPHERE:
+      shape.type = CollisionShape::Type::Sphere;
+      shape.radius = static_cast<const urdf::Sphere&>(geometry).radius;
+      return positive(shape.radius) ? std::optional(shape) : std::nullopt;
+    case urdf::Geometry::CYLINDER: {
+      const auto& cylinder = static_cast<const urdf::Cylinder&>(geometry);
+      shape.type = CollisionShape::Type::Cylinder;
+      shape.radius = cylinder.radius;
+      shape.length = cylinder.length;
+      return positive(shape.radius) && positive(shape.length) ? std::optional(shape) : std::nullopt;
+    }
+    case urdf::Geometry::BOX: {
+      const urdf::Vector3& dim = static_cast<const urdf::Box&>(geometry).dim;
+      shape.type = CollisionShape::Type::Box;
+      shape.size = Eigen::Vector3d(dim.x, dim.y, dim.z);
+      return positive(dim.x) && positive(dim.y) && positive(dim.z) ? std::optional(shape)
+                                                                   : std::nullopt;
+    }
+    default:
+      return std::nullopt;
+    }
   }
 
   const urdf::ModelInterface& model_;
