@@ -3,6 +3,7 @@
 #include "codegen/python_literals.h"
 
 #include <algorithm>
+#include <cctype>
 #include <array>
 #include <cmath>
 #include <initializer_list>
@@ -162,6 +163,22 @@ struct ExprPlan {
 class Emitter {
 public:
   explicit Emitter(const CommandTable& commands) : commands_(commands) {}
+
+  /// The module of a segment whose steps may be bindings of known values.
+  std::string moduleOfSteps(std::span<const SegmentStep> steps) {
+    body_.clear();
+    for (const SegmentStep& step : steps) {
+      if (step.statement != nullptr) {
+        emitStatement(step.statement, 1, 0, 0);
+      } else {
+        line(1, std::string(kVariablePrefix) + step.variable + " = " + step.pythonValue);
+      }
+    }
+    if (body_.empty()) {
+      line(1, "pass");
+    }
+    return "def run(robot):\n" + body_;
+  }
 
   std::string module(std::span<const Node* const> statements) {
     body_.clear();
@@ -524,7 +541,7 @@ private:
     for (size_t arm = 1; arm < arms; ++arm) {
       laterConditionSplit = laterConditionSplit || plan(statement->child(2 * arm)).prelude;
     }
-    if (!laterConditionSplit) {
+    if (!laterConditionSplit && arms <= kMaxElifArms) {
       for (size_t arm = 0; arm < arms; ++arm) {
         const Node* test = statement->child(2 * arm);
         const std::string condition = standalone(test, emitExpression(test, "", indent));
@@ -538,7 +555,8 @@ private:
       return;
     }
     // An elif condition that needs statements of its own cannot sit in an `elif` header, and
-    // nesting `else: if` per arm would exhaust Python's indentation: a flat chain instead, where
+    // nesting `else: if` per arm would exhaust Python's indentation; a chain longer than
+    // kMaxElifArms would exhaust CPython's compiler recursion. A flat chain instead, where
     // `untaken` is a temporary that is truthy while no arm has been taken.
     std::string untaken;
     for (size_t arm = 0; arm < arms; ++arm) {
@@ -820,6 +838,70 @@ CodegenResult emitPython(const Node* program, const SourceText& source,
   (void)source; // ranges in errors are byte offsets into it; the caller renders them
   const Node* const root[] = {program};
   return run(root, commands, false);
+}
+
+namespace {
+
+/// A literal python_literals.h can make, or a list/tuple display of them: printable ASCII,
+/// strings closed, no names or calls outside strings. Bindings come from the verifier, but a
+/// module must never hold code, so this is checked rather than trusted.
+bool isLiteralText(std::string_view text) {
+  bool inString = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c < 0x20 || c > 0x7e) {
+      return false;
+    }
+    if (inString) {
+      if (c == '\\') {
+        ++i;
+      } else if (c == '"') {
+        inString = false;
+      }
+      continue;
+    }
+    if (c == '"') {
+      inString = true;
+    } else if (std::isalpha(static_cast<unsigned char>(c))) {
+      // Only the words of float literals and booleans: e (exponent), True, False.
+      size_t end = i;
+      while (end < text.size() && std::isalpha(static_cast<unsigned char>(text[end]))) {
+        ++end;
+      }
+      const std::string_view word = text.substr(i, end - i);
+      if (word != "e" && word != "True" && word != "False") {
+        return false;
+      }
+      i = end - 1;
+    } else if (std::string_view("0123456789.+-()[], ").find(c) == std::string_view::npos) {
+      return false;
+    }
+  }
+  return !inString && !text.empty();
+}
+
+} // namespace
+
+CodegenResult emitPythonSteps(std::span<const SegmentStep> steps, const SourceText& source,
+                              const CommandTable& commands) {
+  (void)source;
+  CodegenResult result;
+  try {
+    Emitter emitter(commands);
+    for (const SegmentStep& step : steps) {
+      if (step.statement != nullptr) {
+        emitter.validate(step.statement, true);
+      } else if (!isIdentifier(step.variable) || !isLiteralText(step.pythonValue)) {
+        result.error = CodegenError{{}, "a binding is not a name and a literal"};
+        return result;
+      }
+    }
+    result.python = emitter.moduleOfSteps(steps);
+  } catch (const Refusal& refusal) {
+    result.python.clear();
+    result.error = refusal.error;
+  }
+  return result;
 }
 
 CodegenResult emitPythonSegment(std::span<const Node* const> statements, const SourceText& source,

@@ -44,7 +44,10 @@
 //   A `while` whose condition is split becomes `while True:` + the condition's statements +
 //   `if (not c): break`, so the condition is computed before every test, after `continue`
 //   too; an `elif` whose condition is split turns its if-chain into a flat sequence of `if`s
-//   on "no arm taken yet" temporaries (nesting `else: if` would run out of indentation).
+//   on "no arm taken yet" temporaries (nesting `else: if` would run out of indentation). An
+//   if-chain of more than kMaxElifArms arms is emitted flat the same way: CPython nests each
+//   `elif` in the previous arm's else, and its compiler runs out of recursion depth near 1500
+//   arms ("maximum recursion depth exceeded during compilation").
 // - Limits Python itself has: a program nesting blocks deeper than kMaxBlockDepth or loops
 //   deeper than kMaxLoopDepth (CPython's 100 indentation levels and 20 nested loops) is
 //   refused rather than emitted as a module Python cannot compile.
@@ -84,6 +87,8 @@ inline constexpr int kMaxInlineDepth = 48;
 inline constexpr int kMaxBlockDepth = 96;
 /// Deepest loop nesting emitted (CPython: "too many statically nested blocks" past 20).
 inline constexpr int kMaxLoopDepth = 20;
+/// Longest `if` / `elif` chain emitted as one; longer chains become a flat sequence of `if`s.
+inline constexpr size_t kMaxElifArms = 200;
 
 /// The module for a whole program (a Program node).
 CodegenResult emitPython(const Node* program, const SourceText& source,
@@ -96,5 +101,21 @@ CodegenResult emitPython(const Node* program, const SourceText& source,
 /// such values across (the spec's `def run(robot):` contract has no place for them yet).
 CodegenResult emitPythonSegment(std::span<const Node* const> statements, const SourceText& source,
                                 const CommandTable& commands);
+
+/// One step of a verified segment as the runtime verifier hands it over: a simple statement,
+/// or the assignment of a value the verifier knows to an RCL variable (a `for` variable's
+/// element in an unrolled loop, or a value an earlier segment's run() computed), given as a
+/// Python literal made with python_literals.h.
+struct SegmentStep {
+  const Node* statement = nullptr; // Assign, Command or Pass; null for a binding
+  std::string variable;            // binding: the RCL name (emitted with its prefix)
+  std::string pythonValue;         // binding: a literal: "1.0", "\"cup\"", "[\"a\", \"b\"]"
+};
+
+/// The module for a segment of steps: like emitPythonSegment, with bindings emitted as
+/// `v_name = <literal>`. A binding's name must be an RCL identifier and its value a literal
+/// made by python_literals.h (or a list/tuple display of them); anything else is refused.
+CodegenResult emitPythonSteps(std::span<const SegmentStep> steps, const SourceText& source,
+                              const CommandTable& commands);
 
 } // namespace rcl

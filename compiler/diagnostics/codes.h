@@ -52,4 +52,21 @@ inline constexpr std::string_view UnreachableStatement = "M102";
 inline constexpr std::string_view EndlessLoop = "M103";      // while True with no break
 inline constexpr std::string_view LooksLikeCommand = "M104"; // a variable named like a command
 
+// Runtime (the verifier; spec section 8)
+inline constexpr std::string_view Collision = "R001";        // a motion hits a known obstacle
+inline constexpr std::string_view TargetBlocked = "R002";    // goto's pose is not free
+inline constexpr std::string_view Unreachable = "R003";      // no collision-free path
+inline constexpr std::string_view UnknownObject = "R004";    // the object is not detected
+inline constexpr std::string_view OutOfWorkspace = "R005";   // beyond the arm's reach
+inline constexpr std::string_view IkFailure = "R006";        // no joint-limited arm pose
+inline constexpr std::string_view ArmCollision = "R007";     // the arm hits the OctoMap
+inline constexpr std::string_view GripperState = "R008";     // grasp while holding, place empty
+inline constexpr std::string_view GripperLimits = "R009";    // set_grip beyond the joint
+inline constexpr std::string_view OutsideMap = "R010";       // a target or motion leaves the map
+inline constexpr std::string_view RuntimeRange = "R011";     // a computed argument out of range
+inline constexpr std::string_view EvaluationError = "R012";  // index out of range, x / 0, ...
+// Runtime notes (info): where a pass stopped without an error
+inline constexpr std::string_view SuspendedForValue = "R100"; // waits for the robot to run
+inline constexpr std::string_view ExploreFirst = "R101";      // target in unknown space
+
 } // namespace rcl::codes

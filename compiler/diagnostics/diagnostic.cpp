@@ -200,6 +200,20 @@ std::string_view codeSummary(std::string_view code) {
       {codes::EndlessLoop, "'while True' has no 'break'."},
       {codes::LooksLikeCommand, "A variable is named like a command, but assigning it does not run "
                                 "the command."},
+      {codes::Collision, "A motion would hit a known obstacle."},
+      {codes::TargetBlocked, "The target pose is not free for the robot's footprint."},
+      {codes::Unreachable, "No collision-free path through known free space reaches the target."},
+      {codes::UnknownObject, "The object has not been detected."},
+      {codes::OutOfWorkspace, "The target is beyond the arm's reach from where the robot stands."},
+      {codes::IkFailure, "No arm pose within the joint limits reaches the target."},
+      {codes::ArmCollision, "The arm would hit an obstacle in the 3-D map."},
+      {codes::GripperState, "The gripper is not in the state the command needs."},
+      {codes::GripperLimits, "The gripper opening is beyond the gripper's limits."},
+      {codes::OutsideMap, "A target or motion leaves the map."},
+      {codes::RuntimeRange, "A computed argument is outside the command's valid range."},
+      {codes::EvaluationError, "An expression fails when the robot runs it."},
+      {codes::SuspendedForValue, "Verification waits here for a value only the robot can give."},
+      {codes::ExploreFirst, "The target lies in unknown space: the robot explores first."},
   };
   for (const Entry& e : kSummaries) {
     if (e.code == code) {

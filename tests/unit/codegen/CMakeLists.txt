@@ -1,7 +1,7 @@
 # Python code generation: the emitter's unit tests, the corpus (every tests/codegen_corpus/*.rcl
 # is compiled with `rclc compile`, checked against the allowlist and run against a recording
 # robot) and the `rclc compile` command line.
-add_executable(rcl-codegen-tests python_literals_test.cpp python_emitter_test.cpp)
+add_executable(rcl-codegen-tests python_literals_test.cpp python_emitter_test.cpp segment_steps_test.cpp)
 target_link_libraries(rcl-codegen-tests PRIVATE rcl_codegen rcl_compiler GTest::gtest_main)
 gtest_discover_tests(rcl-codegen-tests)
 

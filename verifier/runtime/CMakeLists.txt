@@ -1,0 +1,18 @@
+# rcl_runtime: VeBot's Algorithm 1 over the compiler's CFG (verifier.h), the runtime data D,
+# expression evaluation with the generated Python's semantics, and the checks of every command
+# on top of rcl_motion (base) and rcl_arm (arm). nlohmann json only in verification_json.cpp.
+add_library(rcl_runtime STATIC
+  runtime_value.cpp
+  evaluator.cpp
+  runtime_data.cpp
+  runtime_diagnostics.cpp
+  command_checks.cpp
+  motion_checks.cpp
+  arm_checks.cpp
+  verifier.cpp
+  verification_json.cpp
+  segment_python.cpp)
+target_include_directories(rcl_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(rcl_runtime
+  PUBLIC rcl_compiler rcl_codegen rcl_world rcl_motion rcl_arm rcl_diagnostics
+  PRIVATE nlohmann_json::nlohmann_json)

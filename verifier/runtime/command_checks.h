@@ -1,0 +1,31 @@
+#pragma once
+// check(D, I) and update(D, I) of Algorithm 1 for one command: its environment precondition
+// against the runtime data (spec section 8), and on success its predicted effect on D.
+#include "pipeline/compilation.h"
+#include "runtime/verification.h"
+#include "world/world.h"
+
+#include <optional>
+#include <string>
+
+namespace rcl::verifier {
+
+struct CheckOutcome {
+  enum class Verdict { Verified, Explore, Error, NeedsValue };
+  Verdict verdict = Verdict::Verified;
+  std::optional<Diagnostic> error;        // Error
+  std::optional<Point2> errorAt;          // Error: where it happened, when it has a place
+  std::optional<ExplorationStep> explore; // Explore: I*
+  std::string reason;                     // NeedsValue / Explore: why, for the suspension
+  const Node* pendingQuery = nullptr;     // NeedsValue straight from a query in the arguments
+  std::vector<Pose2D> path;               // Verified motion: what the robot will follow
+};
+
+/// Checks one Command statement against `data` and, when it passes, applies its effect.
+CheckOutcome checkCommand(const Compilation& compilation, const World& world, const Node* command,
+                          RuntimeData& data);
+
+/// The evaluation context over `data` for expressions of `compilation`.
+EvaluationContext evaluationContext(const Compilation& compilation, const RuntimeData& data);
+
+} // namespace rcl::verifier

@@ -1,0 +1,238 @@
+// Base motion checks: forward/backward, turnleft/turnright, goto and approach, against the
+// SLAM map in the runtime data, with the padded footprint (motion/sweep.h, motion/planner.h).
+#include "diagnostics/codes.h"
+#include "motion/planner.h"
+#include "motion/sweep.h"
+#include "runtime/check_support.h"
+#include "sema/types.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace rcl::verifier {
+
+namespace {
+
+/// An error with the place it happened (VerificationResult::errorAt), which the picture marks.
+CheckOutcome errorOutcomeAt(Diagnostic diagnostic, Point2 at) {
+  CheckOutcome out = errorOutcome(std::move(diagnostic));
+  out.errorAt = at;
+  return out;
+}
+
+std::string degreesText(double radians) {
+  return formatNumber(std::round(std::abs(toDegrees(radians)) * 10) / 10) + "°";
+}
+
+/// The pose exploration should drive to for a goal in unknown space (I*), or nullopt.
+std::optional<Pose2D> explorationTarget(const OccupancyGrid& map, const Footprint& footprint,
+                                        Pose2D start, Pose2D goal) {
+  PlanResult plan = planPath(map, footprint, start, goal);
+  return plan.exploreTarget;
+}
+
+/// The reachable free pose nearest a goal, as hint text and a goto fix-it.
+void addNearestPoseRepair(const CommandSite& site, Diagnostic& d, const PlanResult& plan,
+                          std::string_view what) {
+  if (!plan.nearestReachable) {
+    d.hint = std::string(what) + "; pick a target in known free space the robot can reach";
+    return;
+  }
+  const std::string statement = gotoStatement(*plan.nearestReachable);
+  d.hint = std::string(what) + "; the nearest reachable free pose is " +
+           formatPoint(plan.nearestReachable->x, plan.nearestReachable->y) + ": " + statement;
+  if (site.info.name == "goto") {
+    std::string args = statement.substr(5, statement.size() - 6); // "x, y, yaw"
+    if (auto fix = replaceLiteralArguments(site, args, "Go to the nearest reachable pose")) {
+      d.fixes.push_back(*fix);
+    }
+  }
+}
+
+} // namespace
+
+CheckOutcome checkStraight(const CommandSite& site, RuntimeData& data, double signedDistance) {
+  const Footprint& footprint = site.world.robot.paddedFootprint;
+  const SweepResult sweep = sweepStraight(data.map, footprint, data.pose, signedDistance);
+  const double distance = std::abs(signedDistance);
+  switch (sweep.verdict) {
+  case SweepResult::Verdict::Free: {
+    CheckOutcome out;
+    out.path = {data.pose, sweep.end};
+    data.pose = sweep.end;
+    return out;
+  }
+  case SweepResult::Verdict::Collision: {
+    std::string message = "'" + site.text + "' collides with an obstacle after " +
+                          formatMetres(sweep.safeAmount) + " m at " +
+                          formatPoint(sweep.contact.x, sweep.contact.y);
+    Diagnostic d = runtimeError(codes::Collision, site.node->range, message, data);
+    if (sweep.safeAmount >= 0.01) {
+      const std::string safe = safeMetres(sweep.safeAmount);
+      d.hint = "the largest safe distance is " + safe + " m: " + site.info.name + " " + safe + ";";
+      if (auto fix = replaceLiteralArgument(site, 0, safe, "Drive " + safe + " m instead")) {
+        d.fixes.push_back(*fix);
+      }
+    } else {
+      d.hint = "the robot cannot " + site.info.name +
+               " here at all; turn first, or use goto "
+               "to a free pose";
+    }
+    return errorOutcomeAt(std::move(d), sweep.contact);
+  }
+  case SweepResult::Verdict::Unknown: {
+    // I*: as far along the line as the known map allows, when that is anywhere; otherwise
+    // the nearest reachable known pose toward the end of the motion.
+    std::optional<Pose2D> target;
+    if (sweep.safeAmount >= 0.05) {
+      target = sweep.lastFree;
+    } else {
+      target = explorationTarget(data.map, site.world.robot.paddedFootprint, data.pose, sweep.end);
+    }
+    const std::string reason = "'" + site.text + "' drives into unknown space after " +
+                               formatMetres(sweep.safeAmount) + " m of " + formatMetres(distance) +
+                               " m";
+    if (!target) {
+      CheckOutcome out;
+      out.verdict = CheckOutcome::Verdict::Explore;
+      out.reason = reason + "; no known free pose toward it is reachable";
+      return out;
+    }
+    return exploreOutcome(site, *target, sweep.end, reason);
+  }
+  case SweepResult::Verdict::OutOfMap:
+    break;
+  }
+  Diagnostic d =
+      runtimeError(codes::OutsideMap, site.node->range,
+                   "'" + site.text + "' leaves the map after " + formatMetres(sweep.safeAmount) +
+                       " m at " + formatPoint(sweep.contact.x, sweep.contact.y),
+                   data);
+  const std::string safe = safeMetres(sweep.safeAmount);
+  d.hint = "drive at most " + safe + " m";
+  if (auto fix = replaceLiteralArgument(site, 0, safe, "Drive " + safe + " m instead")) {
+    d.fixes.push_back(*fix);
+  }
+  return errorOutcomeAt(std::move(d), sweep.contact);
+}
+
+CheckOutcome checkTurn(const CommandSite& site, RuntimeData& data, double signedDegrees) {
+  const Footprint& footprint = site.world.robot.paddedFootprint;
+  const SweepResult sweep = sweepRotation(data.map, footprint, data.pose, toRadians(signedDegrees));
+  switch (sweep.verdict) {
+  case SweepResult::Verdict::Free: {
+    CheckOutcome out;
+    out.path = {data.pose, sweep.end};
+    data.pose = sweep.end;
+    return out;
+  }
+  case SweepResult::Verdict::Unknown:
+    // The robot sees round itself while it turns; exploring from where it stands reveals
+    // the cells the turn needs.
+    return exploreOutcome(site, data.pose, sweep.end,
+                          "'" + site.text + "' sweeps over unknown cells near " +
+                              formatPoint(sweep.contact.x, sweep.contact.y));
+  case SweepResult::Verdict::Collision:
+  case SweepResult::Verdict::OutOfMap:
+    break;
+  }
+  const bool outside = sweep.verdict == SweepResult::Verdict::OutOfMap;
+  Diagnostic d = runtimeError(
+      outside ? codes::OutsideMap : codes::Collision, site.node->range,
+      "'" + site.text + "' " + (outside ? "swings the robot out of the map" : "hits an obstacle") +
+          " after " + degreesText(sweep.safeAmount) + " at " +
+          formatPoint(sweep.contact.x, sweep.contact.y),
+      data);
+  const double safeDegrees = std::floor(std::abs(toDegrees(sweep.safeAmount)));
+  if (safeDegrees >= 1) {
+    const std::string safe = formatNumber(safeDegrees);
+    d.hint = "the robot can turn at most " + safe + "° here: " + site.info.name + " " + safe +
+             "; or move away from the obstacle first";
+    if (auto fix = replaceLiteralArgument(site, 0, safe, "Turn " + safe + "° instead")) {
+      d.fixes.push_back(*fix);
+    }
+  } else {
+    d.hint = "the robot is too close to the obstacle to turn; back away from it first";
+  }
+  return errorOutcomeAt(std::move(d), sweep.contact);
+}
+
+namespace {
+
+CheckOutcome planTo(const CommandSite& site, RuntimeData& data, Pose2D goal, const PlanResult& plan,
+                    const std::string& what) {
+  switch (plan.verdict) {
+  case PlanResult::Verdict::Reachable: {
+    CheckOutcome out;
+    out.path = plan.path.empty() ? std::vector<Pose2D>{data.pose, goal} : plan.path;
+    data.pose = goal;
+    return out;
+  }
+  case PlanResult::Verdict::GoalUnknown: {
+    const std::string reason = what + " lies in unknown space";
+    if (plan.exploreTarget) {
+      CheckOutcome out = exploreOutcome(site, *plan.exploreTarget, goal, reason);
+      out.explore->path = plan.path;
+      return out;
+    }
+    Diagnostic d = runtimeError(
+        codes::Unreachable, site.node->range,
+        "'" + site.text + "': " + reason + " and no known free pose toward it is reachable", data);
+    d.hint = "pick a target the robot can reach through known free space";
+    return errorOutcomeAt(std::move(d), Point2{goal.x, goal.y});
+  }
+  case PlanResult::Verdict::GoalOutsideMap: {
+    Diagnostic d = runtimeError(codes::OutsideMap, site.node->range,
+                                "'" + site.text + "': " + what + " " + formatPoint(goal.x, goal.y) +
+                                    " is outside the map",
+                                data);
+    addNearestPoseRepair(site, d, plan, "keep the target inside the map");
+    return errorOutcomeAt(std::move(d), Point2{goal.x, goal.y});
+  }
+  case PlanResult::Verdict::GoalBlocked: {
+    Diagnostic d = runtimeError(codes::TargetBlocked, site.node->range,
+                                "'" + site.text + "': the robot does not fit at " + what + " " +
+                                    formatPoint(goal.x, goal.y) + ": an obstacle is at " +
+                                    formatPoint(plan.blockedAt.x, plan.blockedAt.y),
+                                data);
+    addNearestPoseRepair(site, d, plan, "the target is not free");
+    return errorOutcomeAt(std::move(d), plan.blockedAt);
+  }
+  case PlanResult::Verdict::Unreachable:
+    break;
+  }
+  Diagnostic d = runtimeError(codes::Unreachable, site.node->range,
+                              "'" + site.text +
+                                  "': no collision-free path through known free "
+                                  "space reaches " +
+                                  what + " " + formatPoint(goal.x, goal.y),
+                              data);
+  addNearestPoseRepair(site, d, plan, "the target cannot be reached");
+  return errorOutcomeAt(std::move(d), Point2{goal.x, goal.y});
+}
+
+} // namespace
+
+CheckOutcome checkGoto(const CommandSite& site, RuntimeData& data) {
+  const std::vector<double> v = numberArguments(site);
+  const Pose2D goal{v.at(0), v.at(1), toRadians(v.at(2))};
+  const PlanResult plan = planPath(data.map, site.world.robot.paddedFootprint, data.pose, goal);
+  return planTo(site, data, goal, plan, "the target");
+}
+
+CheckOutcome checkApproach(const CommandSite& site, RuntimeData& data) {
+  const WorldObject* object = data.findObject(site.args.at(0).asString());
+  if (object == nullptr) {
+    return unknownObject(site, data, 0);
+  }
+  const ApproachResult approach =
+      planApproach(data.map, site.world.robot.paddedFootprint, data.pose, *object);
+  if (approach.pose && approach.plan.verdict == PlanResult::Verdict::Reachable) {
+    return planTo(site, data, *approach.pose, approach.plan, "the stand-off pose");
+  }
+  const Pose2D goal = approach.pose.value_or(Pose2D{object->x, object->y, 0});
+  const std::string what = "a free pose 0.3 m from the " + object->name;
+  return planTo(site, data, goal, approach.plan, what);
+}
+
+} // namespace rcl::verifier

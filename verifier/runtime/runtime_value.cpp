@@ -1,0 +1,114 @@
+#include "runtime/runtime_value.h"
+
+#include "sema/types.h"
+
+namespace rcl::verifier {
+
+RuntimeValue RuntimeValue::number(double value) {
+  RuntimeValue v;
+  v.kind_ = Kind::Number;
+  v.number_ = value;
+  return v;
+}
+
+RuntimeValue RuntimeValue::string(std::string value) {
+  RuntimeValue v;
+  v.kind_ = Kind::String;
+  v.string_ = std::move(value);
+  return v;
+}
+
+RuntimeValue RuntimeValue::boolean(bool value) {
+  RuntimeValue v;
+  v.kind_ = Kind::Bool;
+  v.number_ = value ? 1 : 0;
+  return v;
+}
+
+RuntimeValue RuntimeValue::tuple(std::vector<RuntimeValue> elements) {
+  RuntimeValue v;
+  v.kind_ = Kind::Tuple;
+  v.elements_ = std::move(elements);
+  return v;
+}
+
+RuntimeValue RuntimeValue::list(std::vector<RuntimeValue> elements) {
+  RuntimeValue v;
+  v.kind_ = Kind::List;
+  v.elements_ = std::move(elements);
+  return v;
+}
+
+bool RuntimeValue::truthy() const {
+  switch (kind_) {
+  case Kind::Number:
+  case Kind::Bool:
+    return number_ != 0;
+  case Kind::String:
+    return !string_.empty();
+  case Kind::Tuple:
+  case Kind::List:
+    return !elements_.empty();
+  case Kind::Unknown:
+    break;
+  }
+  return false;
+}
+
+bool RuntimeValue::holdsThreeNumbers() const {
+  if (!isSequence() || elements_.size() != 3) {
+    return false;
+  }
+  for (const RuntimeValue& e : elements_) {
+    if (e.kind_ != Kind::Number && e.kind_ != Kind::Bool) {
+      return false;
+    }
+  }
+  return true;
+}
+
+bool operator==(const RuntimeValue& a, const RuntimeValue& b) {
+  const bool aNumeric =
+      a.kind_ == RuntimeValue::Kind::Number || a.kind_ == RuntimeValue::Kind::Bool;
+  const bool bNumeric =
+      b.kind_ == RuntimeValue::Kind::Number || b.kind_ == RuntimeValue::Kind::Bool;
+  if (aNumeric || bNumeric) {
+    return aNumeric && bNumeric && a.number_ == b.number_;
+  }
+  if (a.kind_ != b.kind_) {
+    return false;
+  }
+  switch (a.kind_) {
+  case RuntimeValue::Kind::String:
+    return a.string_ == b.string_;
+  case RuntimeValue::Kind::Tuple:
+  case RuntimeValue::Kind::List:
+    return a.elements_ == b.elements_;
+  default:
+    return false; // two unknowns are not known to be equal
+  }
+}
+
+std::string RuntimeValue::describe() const {
+  switch (kind_) {
+  case Kind::Unknown:
+    return "unknown";
+  case Kind::Number:
+    return formatNumber(number_);
+  case Kind::Bool:
+    return number_ != 0 ? "True" : "False";
+  case Kind::String:
+    return "\"" + string_ + "\"";
+  case Kind::Tuple:
+  case Kind::List: {
+    std::string out = kind_ == Kind::Tuple ? "(" : "[";
+    for (size_t i = 0; i < elements_.size(); ++i) {
+      out += (i ? ", " : "") + elements_[i].describe();
+    }
+    return out + (kind_ == Kind::Tuple ? ")" : "]");
+  }
+  }
+  return "unknown";
+}
+
+} // namespace rcl::verifier

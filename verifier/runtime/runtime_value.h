@@ -1,0 +1,51 @@
+#pragma once
+// A value as the runtime verifier knows it while it walks the CFG: either known exactly (a
+// number, string, bool, tuple or list, with Python's semantics, since the robot runs Python) or
+// Unknown until the robot executes the code that produces it (get_objects, query_user, and
+// anything computed from them).
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rcl::verifier {
+
+class RuntimeValue {
+public:
+  enum class Kind { Unknown, Number, String, Bool, Tuple, List };
+
+  RuntimeValue() = default; // Unknown
+  static RuntimeValue unknown() { return {}; }
+  static RuntimeValue number(double value);
+  static RuntimeValue string(std::string value);
+  static RuntimeValue boolean(bool value);
+  /// A tuple of numbers; get_position's (x, y, z) is one of three.
+  static RuntimeValue tuple(std::vector<RuntimeValue> elements);
+  static RuntimeValue list(std::vector<RuntimeValue> elements);
+
+  Kind kind() const { return kind_; }
+  bool isKnown() const { return kind_ != Kind::Unknown; }
+  bool isNumber() const { return kind_ == Kind::Number; }
+  bool isString() const { return kind_ == Kind::String; }
+  bool isSequence() const { return kind_ == Kind::Tuple || kind_ == Kind::List; }
+  double asNumber() const { return number_; }
+  const std::string& asString() const { return string_; }
+  const std::vector<RuntimeValue>& elements() const { return elements_; }
+  /// Python truthiness: 0, "", empty tuple/list and False are false.
+  bool truthy() const;
+  /// Three numbers (a 3-tuple or a position): what goto and set_end take as one value.
+  bool holdsThreeNumbers() const;
+
+  /// Python's ==, for known values (1 == True, as in Python).
+  friend bool operator==(const RuntimeValue& a, const RuntimeValue& b);
+
+  /// As it reads in a message: 3, 0.5, "bottle", ["bottle", "cup"], (1, 2, 90).
+  std::string describe() const;
+
+private:
+  Kind kind_ = Kind::Unknown;
+  double number_ = 0; // Number; Bool as 0/1
+  std::string string_;
+  std::vector<RuntimeValue> elements_;
+};
+
+} // namespace rcl::verifier
