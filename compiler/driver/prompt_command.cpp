@@ -1,6 +1,8 @@
-// rclc prompt [--task TEXT] [--commands PROFILE.yaml] : the generation prompt for an LLM.
+// rclc prompt [--task TEXT] [--commands PROFILE.yaml] [--world WORLD.yaml] : the generation prompt
+// for an LLM.
 #include "driver/commands.h"
 #include "driver/source_input.h"
+#include "driver/world_support.h"
 #include "grammar/command_table.h"
 #include "prompt/prompt.h"
 
@@ -16,6 +18,7 @@ namespace {
 struct PromptCommandOptions {
   std::string task;
   std::string commands; // a robot profile; empty: the built-in table
+  std::string world;    // describe this world's start in the prompt
 };
 
 int runPrompt(const PromptCommandOptions& options, bool hasTask) {
@@ -39,6 +42,19 @@ int runPrompt(const PromptCommandOptions& options, bool hasTask) {
   if (hasTask) {
     prompt.task = options.task;
   }
+  if (!options.world.empty()) {
+    const WorldSupport* world = worldSupport();
+    if (world == nullptr) {
+      std::cerr << "rclc: --world needs the runtime verifier, and this rclc is built without it\n";
+      return 2;
+    }
+    std::string error;
+    prompt.environment = world->describeWorld(options.world, error);
+    if (!prompt.environment) {
+      std::cerr << "rclc: " << error << "\n";
+      return 2;
+    }
+  }
   std::cout << generationPrompt(prompt);
   std::cout.flush();
   return std::cout ? 0 : 2;
@@ -57,7 +73,12 @@ Runner addPromptCommand(CLI::App& app) {
       ->add_option("--commands", options->commands,
                    "A robot profile: a command table in the format of grammar/commands.yaml")
       ->type_name("PROFILE.yaml");
-  prompt->footer("Exit status: 0 prompt printed, 2 usage error or unreadable profile.");
+  prompt
+      ->add_option("--world,-w", options->world,
+                   "Describe this world in the prompt: the robot's start, the detected objects, "
+                   "the map")
+      ->type_name("WORLD.yaml");
+  prompt->footer("Exit status: 0 prompt printed, 2 usage error, unreadable profile or world.");
   return [prompt, task, options]() {
     return prompt->parsed() ? runPrompt(*options, task->count() > 0) : -1;
   };

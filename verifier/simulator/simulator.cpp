@@ -1,0 +1,305 @@
+#include "simulator/simulator.h"
+
+#include "motion/planner.h"
+#include "motion/sweep.h"
+#include "runtime/command_checks.h"
+#include "runtime/runtime_diagnostics.h"
+#include "simulator/lidar.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace rcl::verifier {
+
+namespace {
+
+/// The LiDAR scans again after the robot moved this far or turned this much.
+constexpr double kScanEvery = 0.25;    // metres
+constexpr double kScanEveryTurn = 0.5; // radians
+
+Pose2D along(const Pose2D& p, double distance) {
+  return {p.x + distance * std::cos(p.yaw), p.y + distance * std::sin(p.yaw), p.yaw};
+}
+
+/// Query nodes inside an expression, innermost first (so get_position's argument is known).
+void collectQueries(const Node* node, std::vector<const Node*>& out) {
+  if (node == nullptr) {
+    return;
+  }
+  for (const Node* child : node->children) {
+    collectQueries(child, out);
+  }
+  if (node->kind == NodeKind::Query) {
+    out.push_back(node);
+  }
+}
+
+} // namespace
+
+Simulator::Simulator(const Compilation& compilation, const World& world)
+    : compilation_(compilation), world_(world), pose_(world.start), map_(world.map),
+      objects_(world.objects) {
+  for (const WorldObject& o : objects_) {
+    detected_.push_back(o.visible);
+  }
+  const JointLimits& grip = world.robot.gripper.limits;
+  grip_ = std::isfinite(grip.upper) ? grip.upper : 0.0;
+  ExecutionReport ignored;
+  reveal(ignored);
+}
+
+std::vector<WorldObject> Simulator::detectedObjects() const {
+  std::vector<WorldObject> out;
+  for (size_t i = 0; i < objects_.size(); ++i) {
+    if (detected_[i]) {
+      out.push_back(objects_[i]);
+    }
+  }
+  return out;
+}
+
+RuntimeData Simulator::runtimeData() const {
+  RuntimeData data;
+  data.pose = pose_;
+  data.gripOpening = grip_;
+  data.holding = holding_;
+  data.map = map_;
+  data.objects = detectedObjects();
+  data.variables = variables_;
+  data.queryResults = pendingAnswers_;
+  return data;
+}
+
+void Simulator::reveal(ExecutionReport& report) {
+  report.cellsRevealed += revealFrom(world_.truth, map_, pose_, world_.robot.lidarRange);
+  for (size_t i = 0; i < objects_.size(); ++i) {
+    if (detected_[i]) {
+      continue;
+    }
+    const WorldObject& o = objects_[i];
+    const double distance = std::hypot(o.x - pose_.x, o.y - pose_.y);
+    const double ignore = std::hypot(o.sizeX, o.sizeY) / 2 + 2 * world_.truth.resolution();
+    if (distance <= world_.robot.lidarRange &&
+        lineOfSight(world_.truth, {pose_.x, pose_.y}, {o.x, o.y}, ignore)) {
+      detected_[i] = true;
+      report.revealedObjects.push_back(o.name);
+    }
+  }
+  sinceScan_ = 0;
+}
+
+RuntimeValue Simulator::answer(const Node* query, const QueryResults& inner) {
+  const std::string& name = compilation_.commands().at(query->command).name;
+  if (name == "get_objects") {
+    std::vector<RuntimeValue> names;
+    for (const WorldObject& o : detectedObjects()) {
+      names.push_back(RuntimeValue::string(o.name));
+    }
+    return RuntimeValue::list(std::move(names));
+  }
+  if (name == "query_user") {
+    const auto& inputs = world_.userInputs;
+    return RuntimeValue::string(nextUserInput_ < inputs.size() ? inputs[nextUserInput_++] : "");
+  }
+  if (name == "get_position" && query->children.size() == 1) {
+    EvaluationContext context = evaluationContext(compilation_, runtimeData());
+    RuntimeData data = runtimeData();
+    data.queryResults = inner;
+    context = evaluationContext(compilation_, data);
+    const Evaluation object = evaluate(query->child(0), context);
+    if (object.known() && object.value.isString()) {
+      for (const WorldObject& o : detectedObjects()) {
+        if (o.name == object.value.asString()) {
+          return RuntimeValue::tuple(
+              {RuntimeValue::number(o.x), RuntimeValue::number(o.y), RuntimeValue::number(o.z)});
+        }
+      }
+    }
+    // The robot's API has no "not found": the simulated robot reports its own position.
+    return RuntimeValue::tuple(
+        {RuntimeValue::number(pose_.x), RuntimeValue::number(pose_.y), RuntimeValue::number(0)});
+  }
+  return RuntimeValue::unknown();
+}
+
+Evaluation Simulator::evaluateHere(const Node* expression) {
+  std::vector<const Node*> queries;
+  collectQueries(expression, queries);
+  QueryResults answers;
+  for (const Node* q : queries) {
+    answers[q->range.begin] = answer(q, answers);
+  }
+  RuntimeData data = runtimeData();
+  data.queryResults = std::move(answers);
+  return evaluate(expression, evaluationContext(compilation_, data));
+}
+
+void Simulator::moveStraight(double signedDistance, ExecutionReport& report) {
+  const Footprint& footprint = world_.robot.paddedFootprint;
+  const SweepResult sweep = sweepStraight(world_.truth, footprint, pose_, signedDistance);
+  double travelled = std::abs(signedDistance);
+  if (sweep.verdict == SweepResult::Verdict::Collision ||
+      sweep.verdict == SweepResult::Verdict::OutOfMap) {
+    ++collisions_;
+    report.collisions.push_back("a motion from " + formatPoint(pose_.x, pose_.y) +
+                                " hits the truth map at " +
+                                formatPoint(sweep.contact.x, sweep.contact.y) + " after " +
+                                formatMetres(sweep.safeAmount) + " m");
+    travelled = sweep.safeAmount;
+  }
+  // Scan on the way: the LiDAR sees while the robot drives.
+  const double sign = signedDistance < 0 ? -1 : 1;
+  const Pose2D start = pose_;
+  for (double d = kScanEvery; d < travelled; d += kScanEvery) {
+    pose_ = along(start, sign * d);
+    report.trajectory.push_back(pose_);
+    reveal(report);
+  }
+  pose_ = along(start, sign * travelled);
+  report.trajectory.push_back(pose_);
+  reveal(report);
+}
+
+void Simulator::turn(double signedAngle, ExecutionReport& report) {
+  const Footprint& footprint = world_.robot.paddedFootprint;
+  const SweepResult sweep = sweepRotation(world_.truth, footprint, pose_, signedAngle);
+  double amount = std::abs(signedAngle);
+  if (sweep.verdict == SweepResult::Verdict::Collision ||
+      sweep.verdict == SweepResult::Verdict::OutOfMap) {
+    ++collisions_;
+    report.collisions.push_back("a turn at " + formatPoint(pose_.x, pose_.y) +
+                                " hits the truth map at " +
+                                formatPoint(sweep.contact.x, sweep.contact.y));
+    amount = sweep.safeAmount;
+  }
+  const double sign = signedAngle < 0 ? -1 : 1;
+  const double start = pose_.yaw;
+  for (double a = kScanEveryTurn; a < amount; a += kScanEveryTurn) {
+    pose_.yaw = start + sign * a;
+    reveal(report);
+  }
+  pose_.yaw = start + sign * amount;
+  report.trajectory.push_back(pose_);
+  reveal(report);
+}
+
+void Simulator::driveAlong(const std::vector<Pose2D>& path, ExecutionReport& report) {
+  // The planner's motion model (motion/planner.h): consecutive poses share a position (a turn
+  // in place) or a yaw (a straight move at that yaw, which may be sideways in a tight spot).
+  const Footprint& footprint = world_.robot.paddedFootprint;
+  for (size_t i = 1; i < path.size(); ++i) {
+    const Pose2D& next = path[i];
+    const double length = std::hypot(next.x - pose_.x, next.y - pose_.y);
+    if (length > 1e-9) {
+      const SweepResult sweep = sweepSegment(world_.truth, footprint, pose_, {next.x, next.y});
+      if (sweep.verdict == SweepResult::Verdict::Collision ||
+          sweep.verdict == SweepResult::Verdict::OutOfMap) {
+        ++collisions_;
+        report.collisions.push_back("a planned path leg from " + formatPoint(pose_.x, pose_.y) +
+                                    " hits the truth map at " +
+                                    formatPoint(sweep.contact.x, sweep.contact.y));
+        pose_ = sweep.lastFree;
+        report.trajectory.push_back(pose_);
+        reveal(report);
+        return; // the robot stops at the obstacle
+      }
+      sinceScan_ += length;
+      pose_ = Pose2D{next.x, next.y, pose_.yaw};
+      report.trajectory.push_back(pose_);
+      if (sinceScan_ >= kScanEvery) {
+        reveal(report);
+      }
+    }
+    const double delta = std::remainder(next.yaw - pose_.yaw, 2 * std::numbers::pi);
+    if (std::abs(delta) > 1e-9) {
+      turn(delta, report);
+    }
+    pose_ = next;
+  }
+  reveal(report);
+}
+
+void Simulator::driveTo(const Pose2D& target, ExecutionReport& report) {
+  const PlanResult plan = planPath(map_, world_.robot.paddedFootprint, pose_, target);
+  if (plan.verdict == PlanResult::Verdict::Reachable && !plan.path.empty()) {
+    driveAlong(plan.path, report);
+  }
+}
+
+void Simulator::executeCommand(const Node* command, const std::vector<Pose2D>& path,
+                               ExecutionReport& report) {
+  const CommandInfo& info = compilation_.commands().at(command->command);
+  std::vector<RuntimeValue> args;
+  for (const Node* arg : command->children) {
+    args.push_back(evaluateHere(arg).value);
+  }
+  const auto number = [&](size_t i) { return i < args.size() ? args[i].asNumber() : 0.0; };
+  const auto text = [&](size_t i) {
+    return i < args.size() && args[i].isString() ? args[i].asString() : std::string();
+  };
+  const std::string& name = info.name;
+  if (name == "forward" || name == "backward") {
+    moveStraight(name == "forward" ? number(0) : -number(0), report);
+  } else if (name == "turnleft" || name == "turnright") {
+    const double radians = toRadians(number(0));
+    turn(name == "turnleft" ? radians : -radians, report);
+  } else if (name == "goto" || name == "approach") {
+    driveAlong(path, report);
+  } else if (name == "grasp") {
+    holding_ = text(0);
+  } else if (name == "place") {
+    for (WorldObject& o : objects_) {
+      if (holding_ && o.name == *holding_) {
+        for (const WorldObject& surface : objects_) {
+          if (surface.name == text(0)) {
+            o.x = surface.x;
+            o.y = surface.y;
+            o.z = surface.z + surface.sizeZ;
+          }
+        }
+      }
+    }
+    holding_.reset();
+  } else if (name == "set_grip") {
+    grip_ = number(0);
+  } else if (name == "say") {
+    report.said.push_back(args.empty()         ? std::string()
+                          : args[0].isString() ? args[0].asString()
+                                               : args[0].describe());
+  }
+  // slam, wait, set_end: nothing the simulation tracks.
+}
+
+void Simulator::executeStep(const VerifiedStep& step, ExecutionReport& report) {
+  ++report.stepsExecuted;
+  if (step.isLoopBinding) {
+    variables_[step.bindName] = Binding{step.bindValue, {}};
+    return;
+  }
+  const Node* s = step.statement;
+  if (s->kind == NodeKind::Assign) {
+    variables_[std::string(s->child(0)->text)] = Binding{evaluateHere(s->child(1)).value, {}};
+  } else if (s->kind == NodeKind::Command) {
+    executeCommand(s, step.path, report);
+  }
+}
+
+ExecutionReport Simulator::execute(const VerificationResult& result) {
+  ExecutionReport report;
+  report.trajectory.push_back(pose_);
+  pendingAnswers_.clear();
+  for (const VerifiedStep& step : result.verified) {
+    executeStep(step, report);
+  }
+  for (const ExplorationStep& step : result.explore) {
+    driveTo(step.target, report);
+  }
+  if (result.suspendedAt) {
+    for (const Node* query : result.suspendedAt->pendingQueries) {
+      pendingAnswers_[query->range.begin] = answer(query, pendingAnswers_);
+    }
+  }
+  return report;
+}
+
+} // namespace rcl::verifier
