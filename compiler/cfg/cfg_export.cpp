@@ -37,8 +37,13 @@ std::string nodeLabel(const ControlFlowGraph& graph, const CfgNode& node, const 
   case CfgNodeKind::Branch:
     return std::string(node.statement->kind == NodeKind::While ? "while " : "if ") +
            oneLine(source.slice(node.condition->range));
-  case CfgNodeKind::ForHead:
-    return "for " + oneLine(source.slice(node.range)).substr(4);
+  case CfgNodeKind::ForHead: {
+    // A header built across a syntax error can be shorter than "for " (`for 3 in<NUL>`).
+    std::string_view header = source.slice(node.range);
+    header.remove_prefix(header.rfind("for", 0) == 0 ? 3 : 0);
+    header.remove_prefix(!header.empty() && header.front() == ' ' ? 1 : 0);
+    return "for " + oneLine(header);
+  }
   case CfgNodeKind::Block: {
     std::string out;
     for (const Instruction& i : node.instructions) {

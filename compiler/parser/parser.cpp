@@ -138,6 +138,8 @@ public:
   }
 
   Node* run();
+  /// Syntax errors found past kMaxSyntaxDiagnostics.
+  uint64_t omitted() const { return omitted_; }
 
 private:
   struct Mark {
@@ -173,6 +175,8 @@ private:
   size_t statementStart_ = 0;
   size_t lastHeader_ = 0;
   bool quiet_ = false; // after a panic, until a real token is matched
+  size_t reported_ = 0; // syntax errors found, kept or not
+  uint64_t omitted_ = 0;
   Node* root_ = nullptr;
 };
 
@@ -341,7 +345,12 @@ void Parser::report(Diagnostic diagnostic) {
   // about, and nothing while recovering from the last error.
   if (!quiet_ && !nearLexicalError()) {
     builder_.noteErrorLine(source_.lineOf(diagnostic.range.begin));
-    diagnostics_.push_back(std::move(diagnostic));
+    if (reported_ < kMaxSyntaxDiagnostics) {
+      diagnostics_.push_back(std::move(diagnostic));
+    } else {
+      ++omitted_;
+    }
+    ++reported_;
   }
   if (!marks_.empty()) {
     marks_.back().error = true;
@@ -415,8 +424,12 @@ void Parser::panic() {
     if (ll1::kTable[symbol - kTerminalEnd][static_cast<int>(kind)] >= 0) {
       return;
     }
-    if (symbol == kStatementList) {
-      ++pos_; // never pop a statement list: skip what it cannot start with instead
+    if (symbol == kStatementList || symbol == ll1::kStartSymbol) {
+      // Never pop a statement list, nor the start symbol before its first expansion (an
+      // error in the first statement, `2;`): popping that ended the parse with no tree and
+      // the rest of the file unread. Skip what they cannot start with instead; both accept
+      // EOF, so this stops there.
+      ++pos_;
       statementStart_ = pos_;
       continue;
     }
@@ -433,6 +446,7 @@ ParseResult parse(const SourceText& source, const CommandTable& commands) {
   result.diagnostics = std::move(lexed.diagnostics);
   Parser parser(source, commands, result.tokens, result.tree, result.diagnostics);
   result.tree.setRoot(parser.run());
+  result.omittedErrors = parser.omitted();
   sortDiagnostics(result.diagnostics);
   return result;
 }

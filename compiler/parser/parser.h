@@ -7,6 +7,8 @@
 // missing ';' or ':' is inserted, an empty block is opened and closed) or resynchronises at ';',
 // the end of the line or a dedent, so one pass reports every syntax error without cascades.
 
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "diagnostics/diagnostic.h"
@@ -22,7 +24,13 @@ struct ParseResult {
   std::vector<Token> tokens;
   /// Lexical and syntactic diagnostics, sorted by position.
   std::vector<Diagnostic> diagnostics;
+  /// Syntax errors past kMaxSyntaxDiagnostics: counted, not kept, so a file of a million
+  /// mistakes costs bounded memory. Compilation adds them to what it reports as omitted.
+  uint64_t omittedErrors = 0;
 };
+
+/// Most syntax errors one parse keeps (the lexer keeps as many, kMaxLexDiagnostics).
+inline constexpr size_t kMaxSyntaxDiagnostics = 10000;
 
 /// Lexes and parses `source`. `commands` decides which names are commands (a robot profile may
 /// add some); the tree's Command and Query nodes index into it.

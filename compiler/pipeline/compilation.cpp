@@ -19,6 +19,7 @@ Compilation::Compilation(SourceText source, CompileOptions options)
     }
   }
   omitted_ = cap.omitted();
+  omitted_.errors += parse_.omittedErrors; // the parser's own cap (kMaxSyntaxDiagnostics)
   diagnostics_ = cap.take();
 }
 

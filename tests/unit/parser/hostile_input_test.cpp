@@ -65,7 +65,9 @@ TEST(HostileInput, ManyErrorsStayLinear) {
     text += "x = = 1;\n";
   }
   Parsed p(text);
-  EXPECT_EQ(p.result.diagnostics.size(), 50000U);
+  // One error per line: the first kMaxSyntaxDiagnostics are kept, the rest counted.
+  EXPECT_EQ(p.result.diagnostics.size(), kMaxSyntaxDiagnostics);
+  EXPECT_EQ(p.result.omittedErrors, 50000U - kMaxSyntaxDiagnostics);
 }
 
 } // namespace

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Builds the `asan` preset (ASan + UBSan, the default compiler) and runs the whole test suite
+# under it; then the `tsan` preset (clang, ThreadSanitizer) for the code that uses threads: the
+# language server (lsp/: its transport is written from several threads; the tests of lsp/ run
+# senders and readers concurrently). Any sanitizer report fails the test that caused it
+# (-fno-sanitize-recover=all, halt_on_error). Set RCL_SANITIZE_ONLY=asan or tsan to run one.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
+ONLY="${RCL_SANITIZE_ONLY:-}"
+
+if [ -z "$ONLY" ] || [ "$ONLY" = asan ]; then
+  cmake --preset asan >/dev/null
+  cmake --build --preset asan --parallel "$(nproc)"
+  ctest --preset asan --parallel "$(nproc)" --timeout 900
+fi
+
+if [ -z "$ONLY" ] || [ "$ONLY" = tsan ]; then
+  cmake --preset tsan >/dev/null
+  # Only what runs threads: the language server's libraries and their tests.
+  targets=$(cmake --build build-tsan --target help | sed -n 's/^\([A-Za-z0-9_.+-]*lsp[A-Za-z0-9_.+-]*_tests\): .*/\1/p; s/^\(rcl-lsp[A-Za-z0-9_.+-]*-tests\): .*/\1/p' | sort -u)
+  if [ -z "$targets" ]; then
+    echo "sanitize: no lsp test targets found for TSan" >&2
+    exit 1
+  fi
+  # shellcheck disable=SC2086
+  cmake --build build-tsan --parallel "$(nproc)" --target $targets
+  for t in $targets; do
+    bin=$(find build-tsan/tests -type f -name "$t" -perm -u+x | head -1)
+    echo "sanitize: TSan $t"
+    TSAN_OPTIONS="${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}" "$bin" --gtest_brief=1
+  done
+fi

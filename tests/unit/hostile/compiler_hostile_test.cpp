@@ -1,0 +1,223 @@
+// Hostile program texts through every phase (lex, parse, CFG, semantic analysis, Python code
+// generation) and through `rclc check`, each in a child process (isolated.h), asserting the
+// exact outcome, that the process stays alive, and bounds on its peak memory and time. The
+// lexer's and parser's own hostile tests (tests/unit/lexer, tests/unit/parser) cover those
+// phases alone; these are the whole-pipeline ones issue 8 asks for.
+//
+// Bounds are for a plain RelWithDebInfo build on the project's machine (2 shared cores); under
+// a sanitizer they are multiplied by sanitizerFactor(). Each bound is about twice what was
+// measured, stated beside it.
+#include "isolated.h"
+
+#include "codegen/python_emitter.h"
+#include "parser/parser.h"
+#include "pipeline/compilation.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+
+namespace rcl::hostile {
+namespace {
+
+constexpr size_t kMiB = size_t{1} << 20;
+
+std::string codesOf(const Compilation& c) {
+  std::string codes;
+  for (const Diagnostic& d : c.diagnostics()) {
+    codes += (codes.empty() ? "" : " ") + d.code;
+  }
+  return codes;
+}
+
+/// Runs CPython on a module: "python: ok" when it compiles, with `run` (a robot that prints
+/// every call) executed when `execute` is set.
+std::string pythonVerdict(const std::string& module, bool execute) {
+  TempDir dir;
+  std::ofstream(dir.file("m.py"), std::ios::binary) << module;
+  std::ofstream(dir.file("check.py"))
+      << "import ast, sys\n"
+         "src = open(sys.argv[1]).read()\n"
+         "ast.parse(src)\n"
+         "code = compile(src, 'm.py', 'exec')\n"
+         "if len(sys.argv) > 2:\n"
+         "    class Robot:\n"
+         "        def __getattr__(self, name):\n"
+         "            return lambda *a: print(name, *a)\n"
+         "    env = {}\n"
+         "    exec(code, env)\n"
+         "    env['run'](Robot())\n";
+  const std::string command = "/usr/bin/python3 " + dir.file("check.py") + " " + dir.file("m.py") +
+                              (execute ? " run" : "") + " > " + dir.file("out") + " 2>&1";
+  const int status = std::system(command.c_str());
+  std::ifstream in(dir.file("out"));
+  std::stringstream out;
+  out << in.rdbuf();
+  return status == 0 ? "python: ok\n" + out.str() : "python: FAILED\n" + out.str();
+}
+
+/// Everything a hostile text leads to, as text to compare: the diagnostic codes, the counts
+/// omitted, whether codegen emitted a module, and (when asked) CPython's verdict on it.
+std::string pipelineSummary(const std::string& text, bool checkPython, bool execute = false) {
+  const Compilation c(SourceText("hostile.rcl", text));
+  std::string out = "codes: " + codesOf(c) + "\n";
+  out += "omitted errors: " + std::to_string(c.omitted().errors) + "\n";
+  out += "cfg nodes > 1: " + std::string(c.cfg().nodes().size() > 1 ? "yes" : "no") + "\n";
+  const CodegenResult python = emitPython(c.program(), c.source(), c.commands());
+  out += "codegen: " + (python.ok() ? std::string("ok") : python.error->message) + "\n";
+  if (checkPython && python.ok()) {
+    out += pythonVerdict(python.python, execute);
+  }
+  return out;
+}
+
+void expectBounded(const Outcome& o, double maxMiB, double maxSeconds) {
+  EXPECT_TRUE(o.exited && o.exitCode == 0) << o.status();
+  EXPECT_LT(o.peakMiB(), maxMiB * sanitizerFactor()) << "peak RSS";
+  EXPECT_LT(o.seconds, maxSeconds * sanitizerFactor()) << "wall time";
+  std::printf("  peak %.1f MiB, %.2f s\n", o.peakMiB(), o.seconds);
+}
+
+TEST(HostilePipeline, OneMegabyteLine) {
+  // 262 144 additions on one line: a left-deep tree a quarter of a million levels deep, which
+  // codegen splits into temporaries (python_emitter.h, "Deep expressions").
+  std::string line = "x = 1";
+  while (line.size() < kMiB) {
+    line += " + 1";
+  }
+  const Outcome o = runIsolated([&] { return pipelineSummary(line + ";\nsay x;\n", true, true); });
+  EXPECT_EQ(o.output, "codes: \nomitted errors: 0\ncfg nodes > 1: yes\ncodegen: ok\npython: ok\n"
+                      "say " + std::to_string((line.size() - 5) / 4 + 1) + ".0\n");
+  expectBounded(o, 256, 60); // measured: 122 MiB, 12 s with a load of 15 on 2 cores
+}
+
+TEST(HostilePipeline, HundredThousandNestedParentheses) {
+  const std::string text =
+      "x = " + std::string(100000, '(') + "1" + std::string(100000, ')') + ";\nsay x;\n";
+  const Outcome o = runIsolated([&] { return pipelineSummary(text, true, true); });
+  EXPECT_EQ(o.output,
+            "codes: \nomitted errors: 0\ncfg nodes > 1: yes\ncodegen: ok\npython: ok\nsay 1.0\n");
+  expectBounded(o, 128, 30); // measured: 22 MiB, 1.6 s
+}
+
+TEST(HostilePipeline, HundredThousandNestedListsNotsAndMinuses) {
+  const Outcome o = runIsolated([&] {
+    return pipelineSummary("x = " + std::string(100000, '[') + "1" + std::string(100000, ']') +
+                               ";\ny = " + std::string(100000, '-') + "1;\nz = " +
+                               [] {
+                                 std::string s;
+                                 for (int i = 0; i < 100001; ++i) {
+                                   s += "not ";
+                                 }
+                                 return s;
+                               }() + "True;\nsay x;\nsay y;\nsay z;\n",
+                           true);
+  });
+  EXPECT_EQ(o.output, "codes: \nomitted errors: 0\ncfg nodes > 1: yes\ncodegen: ok\npython: ok\n");
+  expectBounded(o, 256, 60); // measured: 60 MiB, 9 s
+}
+
+TEST(HostilePipeline, HundredThousandElifArms) {
+  // Regression: the chain was emitted as 100 000 `elif`s, which CPython refuses
+  // ("maximum recursion depth exceeded during compilation" from about 1500 arms). 5000 arms
+  // under a sanitizer, still past that limit (ASan at a load of 30: 330 s for 100 000).
+  const int arms = sanitizerFactor() > 1 ? 5000 : 100000;
+  std::string text = "x = " + std::to_string(arms - 3456) + ";\nif x == 0:\n    say 0;\n";
+  for (int i = 1; i < arms; ++i) {
+    text += "elif x == " + std::to_string(i) + ":\n    say " + std::to_string(i) + ";\n";
+  }
+  text += "else:\n    say x;\n";
+  const Outcome o = runIsolated([&] { return pipelineSummary(text, true, true); });
+  EXPECT_EQ(o.output, "codes: \nomitted errors: 0\ncfg nodes > 1: yes\ncodegen: ok\npython: "
+                      "ok\nsay " + std::to_string(arms - 3456) + ".0\n");
+  expectBounded(o, 512, 120); // measured: 137 MiB, 11 s (rclc compile, plain build, load 15)
+}
+
+TEST(HostilePipeline, TenThousandNestedBlocks) {
+  // 10 000 levels of one-space indentation is 50 MB of spaces: 100 000 would be 5 GB, so
+  // blocks are tested as deep as a file can reasonably hold. The analysis stops at 100 levels
+  // with one error; nothing recurses.
+  std::string text = "x = True;\n";
+  for (int depth = 0; depth < 10000; ++depth) {
+    text += std::string(static_cast<size_t>(depth), ' ') + "if x:\n";
+  }
+  text += std::string(10000, ' ') + "say 1;\n";
+  const Outcome o = runIsolated([&] { return pipelineSummary(text, false); });
+  EXPECT_EQ(o.output, "codes: M009\nomitted errors: 0\ncfg nodes > 1: yes\ncodegen: blocks "
+                      "nested deeper than 96 levels cannot be compiled to Python\n");
+  expectBounded(o, 512, 60); // measured: 63 MiB, 5 s
+}
+
+TEST(HostilePipeline, AMillionSyntaxErrors) {
+  // One syntax error per line. The parser keeps kMaxSyntaxDiagnostics and counts the rest,
+  // Compilation keeps DiagnosticCap::kDefaultLimit and counts the rest: the million is reported
+  // exactly, memory stays bounded (before the parser's cap: 850 MB).
+  std::string text;
+  text.reserve(9 * 1000000);
+  for (int i = 0; i < 1000000; ++i) {
+    text += "x = = 1;\n";
+  }
+  const Outcome o = runIsolated([&] {
+    const Compilation c(SourceText("hostile.rcl", text));
+    return std::to_string(c.diagnostics().size()) + " kept, " +
+           std::to_string(c.omitted().errors) + " errors omitted, first " +
+           c.diagnostics().front().code + " at " + std::to_string(c.diagnostics().front().range.begin);
+  });
+  EXPECT_EQ(o.output, "1000 kept, 999000 errors omitted, first S004 at 4");
+  // measured under ASan (load 30): 1057 MiB, 120 s; before the cap, a plain rclc check took
+  // 850 MB, some 700 of them the million kept diagnostics. What is left grows with the file
+  // (tokens, tree, CFG), not with the number of errors.
+  expectBounded(o, 640, 120); // a plain build measured 528 MiB: ~58 bytes per source byte
+}
+
+TEST(HostilePipeline, InvalidUtf8AndNulBytes) {
+  static constexpr char kText[] = "say \"\xff\xfe\";\nx\xc3 = 1;\n\xed\xa0\x80\nslam;\0\0;\n";
+  const std::string text(kText, sizeof kText - 1);
+  const Outcome o = runIsolated([&] { return pipelineSummary(text, false); });
+  // Three invalid sequences (L007, one each), the name they broke (M101), the NUL run (L006).
+  EXPECT_EQ(o.output, "codes: L007 M101 L007 L007 L006\nomitted errors: 0\ncfg nodes > 1: yes\n"
+                      "codegen: the program has errors here; fix them before generating Python\n");
+  expectBounded(o, 64, 10);
+}
+
+TEST(HostilePipeline, OneFollowedByTenThousandDigits) {
+  // The literal overflows to +inf (lexer/literals.h): no diagnostic, and the module spells it
+  // 1e999, which CPython reads as inf too.
+  const std::string digits = "1" + std::string(10000, '0');
+  const Outcome o = runIsolated([&] {
+    return pipelineSummary("wait " + digits + ";\nx = " + digits + ";\nsay x;\n", true, true);
+  });
+  EXPECT_EQ(o.output, "codes: \nomitted errors: 0\ncfg nodes > 1: yes\ncodegen: ok\npython: "
+                      "ok\nwait inf\nsay inf\n");
+  expectBounded(o, 64, 10);
+}
+
+TEST(HostileCli, HundredMegabyteFileThroughRclcCheck) {
+  // examples/programs/fetch_bottle.rcl (an LLM-style program: comments, commands, one if)
+  // repeated to 100 MB (20 MB under a sanitizer, whose point is memory errors, not this bound).
+  // rclc check reads it, checks it and reports nothing.
+  const size_t size = sanitizerFactor() > 1 ? 20 * kMiB : 100 * kMiB;
+  std::ifstream in(RCL_EXAMPLE_PROGRAM, std::ios::binary);
+  const std::string chunk{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  ASSERT_GT(chunk.size(), 100U);
+  TempDir dir;
+  {
+    std::ofstream out(dir.file("big.rcl"), std::ios::binary);
+    for (size_t written = 0; written < size; written += chunk.size()) {
+      out << chunk;
+    }
+  }
+  const Outcome o = runCommand({RCL_RCLC, "check", dir.file("big.rcl")});
+  EXPECT_EQ(o.output, "");
+  // measured: 775 MiB (7.5 bytes of memory per byte of this source), 61 s at a load of 15 on
+  // 2 cores; about 4 s unloaded (the full-check floor is 20 MB/s, docs/performance.md).
+  // Branchier code costs more: an if and a while every 140 bytes took 33 bytes per byte.
+  expectBounded(o, 1200 * static_cast<double>(size) / (100 * kMiB), 150);
+}
+
+} // namespace
+} // namespace rcl::hostile
