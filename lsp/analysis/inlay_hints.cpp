@@ -1,0 +1,73 @@
+#include "analysis/inlay_hints.h"
+
+#include <algorithm>
+#include <unordered_set>
+
+namespace rcl::lsp {
+
+namespace {
+
+void parameterHints(const Compilation& unit, const Node* command,
+                    std::vector<InlayHintInfo>& hints) {
+  const CommandInfo& info = unit.commands().at(command->command);
+  if (info.shape != CommandShape::Pose) {
+    return;
+  }
+  // `goto 1, 2, 90` has three children; `goto (1, 2, 90)` one tuple of three.
+  std::span<Node* const> args = command->children;
+  if (args.size() == 1 && args[0]->kind == NodeKind::Tuple) {
+    args = args[0]->children;
+  }
+  if (args.size() != info.args.size() || args.size() < 2) {
+    return;
+  }
+  for (size_t i = 0; i < args.size(); ++i) {
+    hints.push_back({args[i]->range.begin, info.args[i].name + ":", InlayHintKind::Parameter});
+  }
+}
+
+} // namespace
+
+std::vector<InlayHintInfo> inlayHints(const Compilation& unit, TextRange range) {
+  std::vector<InlayHintInfo> hints;
+  std::unordered_set<std::string_view> typed;
+  std::vector<const Node*> work;
+  if (unit.program()) {
+    work.push_back(unit.program());
+  }
+  // Depth-first, children in order (pushed reversed), so first assignments come first.
+  while (!work.empty()) {
+    const Node* node = work.back();
+    work.pop_back();
+    if (node->range.begin > range.end) {
+      continue;
+    }
+    if (node->kind == NodeKind::Command && !node->hasError()) {
+      parameterHints(unit, node, hints);
+    }
+    const bool definesName = node->kind == NodeKind::Assign || node->kind == NodeKind::For;
+    if (definesName && node->child(0) && node->child(0)->kind == NodeKind::Name) {
+      const Node* name = node->child(0);
+      const auto& types = unit.semantics().nameTypes;
+      if (auto it = types.find(name);
+          it != types.end() && !it->second.isUnknown() && typed.insert(name->text).second) {
+        hints.push_back(
+            {name->range.end, ": " + std::string(toString(it->second.kind)), InlayHintKind::Type});
+      }
+    }
+    for (size_t i = node->children.size(); i-- > 0;) {
+      if (node->children[i]) {
+        work.push_back(node->children[i]);
+      }
+    }
+  }
+  std::erase_if(hints, [&](const InlayHintInfo& h) {
+    return h.offset < range.begin || h.offset > range.end;
+  });
+  std::stable_sort(hints.begin(), hints.end(), [](const InlayHintInfo& a, const InlayHintInfo& b) {
+    return a.offset < b.offset;
+  });
+  return hints;
+}
+
+} // namespace rcl::lsp

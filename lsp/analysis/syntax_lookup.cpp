@@ -1,0 +1,150 @@
+#include "analysis/syntax_lookup.h"
+
+#include <algorithm>
+
+namespace rcl::lsp {
+
+std::optional<size_t> lastTokenBefore(const Compilation& unit, uint32_t offset) {
+  const std::vector<Token>& tokens = unit.parse().tokens;
+  // Tokens are in text order; the first that begins at or after `offset` bounds the search.
+  auto it = std::lower_bound(tokens.begin(), tokens.end(), offset,
+                             [](const Token& t, uint32_t o) { return t.range.begin < o; });
+  while (it != tokens.begin()) {
+    --it;
+    if (!it->synthetic()) {
+      return static_cast<size_t>(it - tokens.begin());
+    }
+  }
+  return std::nullopt;
+}
+
+namespace {
+
+/// Words beat the punctuation and line breaks they touch: `forward d|;` is about `d`.
+bool isWord(TokenKind kind) {
+  return kind == TokenKind::Identifier || kind == TokenKind::Number || kind == TokenKind::String ||
+         isCommandKind(kind) || (kind >= TokenKind::If && kind <= TokenKind::Pass);
+}
+
+} // namespace
+
+const Token* tokenAt(const Compilation& unit, uint32_t offset) {
+  const std::vector<Token>& tokens = unit.parse().tokens;
+  auto it = std::upper_bound(tokens.begin(), tokens.end(), offset,
+                             [](uint32_t o, const Token& t) { return o < t.range.begin; });
+  // `it` is the first token beginning after the offset; the candidates are just before it.
+  const Token* container = nullptr;
+  const Token* ending = nullptr;
+  while (it != tokens.begin()) {
+    --it;
+    if (it->synthetic() || it->range.empty()) {
+      continue;
+    }
+    if (it->range.contains(offset)) {
+      container = &*it;
+      continue;
+    }
+    if (it->range.end == offset) {
+      ending = &*it;
+    }
+    break;
+  }
+  if (container && isWord(container->kind)) {
+    return container;
+  }
+  if (ending && isWord(ending->kind)) {
+    return ending;
+  }
+  return container ? container : ending;
+}
+
+std::optional<VariableHit> variableAt(const Compilation& unit, uint32_t offset) {
+  const Token* token = tokenAt(unit, offset);
+  if (!token || token->kind != TokenKind::Identifier) {
+    return std::nullopt;
+  }
+  VariableHit hit;
+  hit.name = unit.source().slice(token->range);
+  hit.range = token->range;
+  for (const VariableInfo& variable : unit.semantics().variables) {
+    if (variable.name == hit.name) {
+      hit.variable = &variable;
+      break;
+    }
+  }
+  return hit;
+}
+
+std::vector<TextRange> occurrences(const Compilation& unit, std::string_view name) {
+  std::vector<TextRange> ranges;
+  for (const Token& token : unit.parse().tokens) {
+    if (token.kind == TokenKind::Identifier && !token.synthetic() &&
+        unit.source().slice(token.range) == name) {
+      ranges.push_back(token.range);
+    }
+  }
+  return ranges;
+}
+
+std::vector<TextRange> definitionsOf(const Compilation& unit, std::string_view name) {
+  std::vector<TextRange> ranges;
+  for (const VariableInfo& variable : unit.semantics().variables) {
+    if (variable.name == name) {
+      ranges = variable.definitions;
+    }
+  }
+  const std::vector<Token>& tokens = unit.parse().tokens;
+  for (size_t i = 0; i + 1 < tokens.size(); ++i) {
+    const Token& t = tokens[i];
+    if (t.kind != TokenKind::Identifier || unit.source().slice(t.range) != name) {
+      continue;
+    }
+    const bool assigned = tokens[i + 1].kind == TokenKind::Assign;
+    const bool loopVariable = i > 0 && tokens[i - 1].kind == TokenKind::For;
+    if (assigned || loopVariable) {
+      ranges.push_back(t.range);
+    }
+  }
+  std::sort(ranges.begin(), ranges.end(),
+            [](TextRange a, TextRange b) { return a.begin < b.begin; });
+  ranges.erase(std::unique(ranges.begin(), ranges.end()), ranges.end());
+  return ranges;
+}
+
+const Node* nameNodeAt(const Compilation& unit, TextRange range) {
+  // An explicit stack: trees nest as deep as the input likes.
+  std::vector<const Node*> work;
+  if (unit.program()) {
+    work.push_back(unit.program());
+  }
+  while (!work.empty()) {
+    const Node* node = work.back();
+    work.pop_back();
+    if (node->kind == NodeKind::Name && node->range == range) {
+      return node;
+    }
+    for (const Node* child : node->children) {
+      if (child && child->range.begin <= range.begin && range.end <= child->range.end) {
+        work.push_back(child);
+      }
+    }
+  }
+  return nullptr;
+}
+
+const CommandInfo* commandOf(const Compilation& unit, const Token& token) {
+  if (!isCommandKind(token.kind) || token.command >= unit.commands().all().size()) {
+    return nullptr;
+  }
+  return &unit.commands().at(token.command);
+}
+
+bool isIdentifierStart(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+
+bool isIdentifierChar(char c) {
+  return isIdentifierStart(c) || (c >= '0' && c <= '9');
+}
+
+} // namespace rcl::lsp

@@ -1,0 +1,310 @@
+#include "protocol/lsp_server.h"
+
+#include "protocol/protocol_error.h"
+#include "protocol/server_state.h"
+#include "server/workspace_commands.h"
+#include "transport/logger.h"
+#include "transport/transport.h"
+
+#include <chrono>
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <thread>
+
+namespace rcl::lsp {
+
+namespace {
+
+struct Message {
+  enum class Kind { Call, Notification, Exit, Stop } kind = Kind::Notification;
+  std::string method;
+  Json params;
+  Json id;
+};
+
+enum class Lifecycle { Uninitialized, Running, ShutDown };
+
+constexpr std::chrono::microseconds kCoalesceAfter{10000};
+
+} // namespace
+
+struct LspServer::Impl {
+  Impl(Transport& transport, Logger& log, ServerOptions options)
+      : transport(transport), log(log), state(transport, log, std::move(options.docsUri)) {
+    addTextSyncHandlers(handlers);
+    addLanguageFeatureHandlers(handlers);
+    addWorkspaceHandlers(handlers);
+    worker = std::thread([this] { work(); });
+  }
+
+  Transport& transport;
+  Logger& log;
+  ServerState state; // worker thread only
+  HandlerTable handlers;
+  Lifecycle lifecycle = Lifecycle::Uninitialized;                 // worker thread only
+  std::map<std::string, std::chrono::microseconds> lastBuildTime; // worker thread only
+
+  std::mutex mutex;
+  std::condition_variable wake;     // the worker: a message was queued
+  std::condition_variable exitDone; // the reader: exit was handled
+  std::deque<Message> queue;
+  std::set<Json> queuedCalls;    // ids of requests queued, not yet started
+  std::set<Json> cancelled;      // of those, the ones the client cancelled
+  std::set<Json> lifecycleCalls; // of those, initialize and shutdown: never cancelled
+  bool exited = false;
+  int exitStatus = 1;
+  std::thread worker;
+
+  void enqueue(Message message) {
+    {
+      std::lock_guard lock(mutex);
+      if (message.kind == Message::Kind::Call) {
+        queuedCalls.insert(message.id);
+        if (message.method == "initialize" || message.method == "shutdown") {
+          lifecycleCalls.insert(message.id);
+        }
+      }
+      queue.push_back(std::move(message));
+    }
+    wake.notify_one();
+  }
+
+  void cancel(const Json& params) {
+    if (!params.is_object() || !params.contains("id")) {
+      log.warning("$/cancelRequest without an id");
+      return;
+    }
+    std::lock_guard lock(mutex);
+    // Only a request still waiting can be cancelled; a finished one needs nothing. The
+    // lifecycle requests are always answered, so the lifecycle stays well defined.
+    if (queuedCalls.count(params["id"]) && !lifecycleCalls.count(params["id"])) {
+      cancelled.insert(params["id"]);
+    }
+  }
+
+  void work() {
+    for (;;) {
+      Message message;
+      bool wasCancelled = false;
+      {
+        std::unique_lock lock(mutex);
+        wake.wait(lock, [&] { return !queue.empty(); });
+        message = std::move(queue.front());
+        queue.pop_front();
+        if (message.kind == Message::Kind::Call) {
+          queuedCalls.erase(message.id);
+          lifecycleCalls.erase(message.id);
+          wasCancelled = cancelled.erase(message.id) != 0;
+        }
+      }
+      switch (message.kind) {
+      case Message::Kind::Stop:
+        return;
+      case Message::Kind::Exit: {
+        std::lock_guard lock(mutex);
+        exited = true;
+        exitStatus = lifecycle == Lifecycle::ShutDown ? 0 : 1;
+        exitDone.notify_all();
+        return;
+      }
+      case Message::Kind::Call:
+        if (wasCancelled) {
+          transport.replyError(message.id, ErrorCode::RequestCancelled,
+                               "request " + message.id.dump() + " was cancelled");
+        } else {
+          call(message);
+        }
+        break;
+      case Message::Kind::Notification:
+        notify(message);
+        break;
+      }
+      publishPending();
+    }
+  }
+
+  /// Publishes the documents changed since their last diagnostics, except a slow one (its last
+  /// compilation took kCoalesceAfter or more) whose next change is already queued: a burst of
+  /// keystrokes in a huge document then compiles and publishes once. Small documents publish
+  /// every version, which keeps what a client sees deterministic.
+  void publishPending() {
+    if (state.unpublished.empty()) {
+      return;
+    }
+    std::string nextChanged;
+    {
+      std::lock_guard lock(mutex);
+      if (!queue.empty() && queue.front().method == "textDocument/didChange") {
+        const Json& params = queue.front().params;
+        if (params.is_object() && params.contains("textDocument") &&
+            params["textDocument"].is_object() && params["textDocument"].contains("uri") &&
+            params["textDocument"]["uri"].is_string()) {
+          nextChanged = params["textDocument"]["uri"].get<std::string>();
+        }
+      }
+    }
+    for (auto it = state.unpublished.begin(); it != state.unpublished.end();) {
+      if (*it == nextChanged && lastBuildTime[*it] >= kCoalesceAfter) {
+        ++it;
+        continue;
+      }
+      const std::string uri = *it;
+      it = state.unpublished.erase(it);
+      guarded("publishing diagnostics", [&] {
+        publishDiagnostics(state, uri);
+        if (auto snapshot = state.documents.snapshot(uri)) {
+          lastBuildTime[uri] = snapshot->buildTime;
+        } else {
+          lastBuildTime.erase(uri);
+        }
+      });
+    }
+  }
+
+  template <typename F> void guarded(std::string_view what, F&& f) {
+    try {
+      f();
+    } catch (const std::exception& e) {
+      log.error(std::string(what) + " failed: " + e.what());
+    } catch (...) {
+      log.error(std::string(what) + " failed");
+    }
+  }
+
+  void call(const Message& message) {
+    const Json& id = message.id;
+    const std::string& method = message.method;
+    if (method == "initialize") {
+      if (lifecycle != Lifecycle::Uninitialized) {
+        transport.replyError(id, ErrorCode::InvalidRequest, "initialize was already received");
+        return;
+      }
+    } else if (lifecycle == Lifecycle::Uninitialized) {
+      transport.replyError(id, ErrorCode::ServerNotInitialized,
+                           "the server is not initialized: send initialize first");
+      return;
+    }
+    if (lifecycle == Lifecycle::ShutDown) {
+      transport.replyError(id, ErrorCode::InvalidRequest,
+                           "the server is shut down: only exit is accepted");
+      return;
+    }
+    try {
+      Json result;
+      if (method == "initialize") {
+        result = initialize(state, message.params);
+        lifecycle = Lifecycle::Running;
+      } else if (method == "shutdown") {
+        lifecycle = Lifecycle::ShutDown;
+        result = nullptr;
+      } else if (auto it = handlers.requests.find(method); it != handlers.requests.end()) {
+        result = it->second(state, message.params);
+      } else {
+        transport.replyError(id, ErrorCode::MethodNotFound, "unknown method '" + method + "'");
+        return;
+      }
+      transport.reply(id, result);
+    } catch (const ProtocolError& e) {
+      transport.replyError(id, e.code(), e.what());
+    } catch (const CommandFailed& e) {
+      transport.replyError(id, ErrorCode::RequestFailed, e.what());
+    } catch (const nlohmann::json::exception& e) {
+      // Reading params is where json throws: a missing member or a wrong type.
+      transport.replyError(id, ErrorCode::InvalidParams,
+                           "invalid params for " + method + ": " + e.what());
+    } catch (const std::exception& e) {
+      log.error(method + " failed: " + e.what());
+      transport.replyError(id, ErrorCode::InternalError,
+                           "internal error in " + method + ": " + e.what());
+    } catch (...) {
+      log.error(method + " failed with an unknown exception");
+      transport.replyError(id, ErrorCode::InternalError, "internal error in " + method);
+    }
+  }
+
+  void notify(const Message& message) {
+    const std::string& method = message.method;
+    if (lifecycle != Lifecycle::Running) {
+      if (method != "initialized") {
+        log.info("dropping " + method + ": the server is " +
+                 (lifecycle == Lifecycle::ShutDown ? "shut down" : "not initialized"));
+      }
+      return;
+    }
+    if (method == "initialized") {
+      return;
+    }
+    auto it = handlers.notifications.find(method);
+    if (it == handlers.notifications.end()) {
+      // $/ notifications may be ignored (LSP 3.17); others are logged.
+      if (method.rfind("$/", 0) != 0) {
+        log.info("ignoring unknown notification " + method);
+      }
+      return;
+    }
+    guarded(method, [&] { it->second(state, message.params); });
+  }
+};
+
+LspServer::LspServer(Transport& transport, Logger& log, ServerOptions options)
+    : impl_(std::make_unique<Impl>(transport, log, std::move(options))) {}
+
+LspServer::~LspServer() {
+  finish();
+}
+
+bool LspServer::onNotify(std::string_view method, Json params) {
+  if (method == "$/cancelRequest") {
+    impl_->cancel(params);
+    return true;
+  }
+  if (method == "exit") {
+    impl_->enqueue({Message::Kind::Exit, std::string(method), nullptr, nullptr});
+    std::unique_lock lock(impl_->mutex);
+    impl_->exitDone.wait(lock, [&] { return impl_->exited; });
+    return false;
+  }
+  impl_->enqueue({Message::Kind::Notification, std::string(method), std::move(params), nullptr});
+  return true;
+}
+
+bool LspServer::onCall(std::string_view method, Json params, Json id) {
+  impl_->enqueue({Message::Kind::Call, std::string(method), std::move(params), std::move(id)});
+  return true;
+}
+
+bool LspServer::onReply(Json id, Json result) {
+  // The server sends no requests yet (progress tokens are created by the client's request).
+  impl_->log.info("ignoring a response to " + id.dump() + ": the server sent no request");
+  return true;
+}
+
+bool LspServer::onReplyError(Json id, int code, std::string message, Json data) {
+  impl_->log.warning("the client answered " + id.dump() + " with error " + std::to_string(code) +
+                     ": " + message);
+  return true;
+}
+
+int LspServer::finish() {
+  if (impl_->worker.joinable()) {
+    impl_->enqueue({Message::Kind::Stop, {}, nullptr, nullptr});
+    impl_->worker.join();
+  }
+  std::lock_guard lock(impl_->mutex);
+  return impl_->exited ? impl_->exitStatus : 1;
+}
+
+int runServer(Transport& transport, Logger& log, ServerOptions options) {
+  LspServer server(transport, log, std::move(options));
+  const LoopExit how = transport.loop(server);
+  if (how == LoopExit::EndOfInput) {
+    log.info("the input ended before exit");
+  }
+  return server.finish();
+}
+
+} // namespace rcl::lsp

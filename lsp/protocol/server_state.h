@@ -1,0 +1,94 @@
+#pragma once
+// What the request handlers share: the negotiated protocol details, the settings, the open
+// documents. Owned by LspServer and touched only from its worker thread, so it needs no locks.
+
+#include "analysis/positions.h"
+#include "server/document_store.h"
+#include "server/settings.h"
+#include "server/world_objects.h"
+#include "transport/json_value.h"
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace rcl::lsp {
+
+class Logger;
+class Transport;
+
+/// The parts of the client's capabilities the server acts on.
+struct ClientCapabilities {
+  bool snippets = false; // completionItem.snippetSupport
+  bool markdownCompletion = false;
+  bool markdownHover = true; // hover.contentFormat includes markdown (or is not given)
+  bool relatedInformation = true;
+  bool workDoneProgress = false; // window.workDoneProgress
+};
+
+struct ServerState {
+  ServerState(Transport& transport, Logger& log, std::string defaultDocsUri)
+      : transport(transport), log(log), worlds(log), defaultDocsUri(std::move(defaultDocsUri)) {}
+
+  Transport& transport;
+  Logger& log;
+  PositionEncoding encoding = PositionEncoding::Utf16;
+  ClientCapabilities client;
+  Settings settings;
+  DocumentStore documents;
+  WorldObjects worlds;
+  std::string defaultDocsUri;
+  /// Documents changed since their diagnostics were last published.
+  std::set<std::string> unpublished;
+  /// The last semantic tokens sent per document, for semanticTokens/full/delta.
+  struct SentTokens {
+    std::string resultId;
+    std::vector<uint32_t> data;
+  };
+  std::map<std::string, SentTokens, std::less<>> sentTokens;
+  uint64_t nextResultId = 1;
+  /// Runtime diagnostics of the last rcl.runtimeVerify per document, for the version they
+  /// were computed on: published beside the compile diagnostics until the document changes.
+  struct RuntimeDiagnostics {
+    int64_t version = 0;
+    std::vector<Diagnostic> diagnostics;
+  };
+  std::map<std::string, RuntimeDiagnostics, std::less<>> runtime;
+  /// The runtime diagnostics still valid for this version of a document, or null.
+  const std::vector<Diagnostic>* runtimeDiagnostics(const std::string& uri, int64_t version) const {
+    const auto it = runtime.find(uri);
+    return it != runtime.end() && it->second.version == version ? &it->second.diagnostics : nullptr;
+  }
+
+  const std::string& docsUri() const {
+    return settings.docsUri.empty() ? defaultDocsUri : settings.docsUri;
+  }
+  /// The snapshot of an open document; a ProtocolError (RequestFailed) naming the document when
+  /// it is not open.
+  std::shared_ptr<const Snapshot> snapshotOf(const std::string& uri);
+};
+
+using RequestHandler = std::function<Json(ServerState&, const Json& params)>;
+using NotificationHandler = std::function<void(ServerState&, const Json& params)>;
+
+struct HandlerTable {
+  std::map<std::string, RequestHandler, std::less<>> requests;
+  std::map<std::string, NotificationHandler, std::less<>> notifications;
+};
+
+// Each file of the protocol layer adds its methods.
+void addTextSyncHandlers(HandlerTable& table);
+void addLanguageFeatureHandlers(HandlerTable& table);
+void addWorkspaceHandlers(HandlerTable& table);
+
+/// initialize: reads the client's capabilities and options into `state`, returns the result.
+Json initialize(ServerState& state, const Json& params);
+/// Reads rcl settings (an object, or one with an "rcl" member) into `state` and recompiles.
+void applySettings(ServerState& state, const Json& settings);
+/// Publishes the current diagnostics of `uri` with its version.
+void publishDiagnostics(ServerState& state, const std::string& uri);
+
+} // namespace rcl::lsp

@@ -1,0 +1,206 @@
+// initialize (capabilities and position encoding), settings, and workspace/executeCommand.
+#include "protocol/conversions.h"
+#include "protocol/optional_features.h"
+#include "protocol/protocol_error.h"
+#include "protocol/server_state.h"
+#include "server/robot_profile.h"
+#include "server/workspace_commands.h"
+#include "transport/logger.h"
+#include "transport/transport.h"
+
+#include <nlohmann/json.hpp>
+
+#ifndef RCL_VERSION
+#define RCL_VERSION "0.0.0"
+#endif
+
+namespace rcl::lsp {
+
+namespace {
+
+/// value at a '/'-separated path, or null.
+const Json* find(const Json& value, std::initializer_list<const char*> path) {
+  const Json* at = &value;
+  for (const char* key : path) {
+    if (!at->is_object() || !at->contains(key)) {
+      return nullptr;
+    }
+    at = &(*at)[key];
+  }
+  return at;
+}
+
+bool flag(const Json& value, std::initializer_list<const char*> path, bool otherwise) {
+  const Json* at = find(value, path);
+  return at && at->is_boolean() ? at->get<bool>() : otherwise;
+}
+
+bool listHas(const Json* list, std::string_view wanted) {
+  if (!list || !list->is_array()) {
+    return false;
+  }
+  for (const Json& item : *list) {
+    if (item.is_string() && item.get<std::string>() == wanted) {
+      return true;
+    }
+  }
+  return false;
+}
+
+void readClientCapabilities(ServerState& state, const Json& capabilities) {
+  // utf-8 when the client offers it (no conversion needed); utf-16 otherwise, the default
+  // every client must support.
+  state.encoding = listHas(find(capabilities, {"general", "positionEncodings"}), "utf-8")
+                       ? PositionEncoding::Utf8
+                       : PositionEncoding::Utf16;
+  ClientCapabilities& client = state.client;
+  client.snippets =
+      flag(capabilities, {"textDocument", "completion", "completionItem", "snippetSupport"}, false);
+  client.markdownCompletion = listHas(
+      find(capabilities, {"textDocument", "completion", "completionItem", "documentationFormat"}),
+      "markdown");
+  const Json* hoverFormats = find(capabilities, {"textDocument", "hover", "contentFormat"});
+  client.markdownHover = !hoverFormats || listHas(hoverFormats, "markdown");
+  client.workDoneProgress = flag(capabilities, {"window", "workDoneProgress"}, false);
+}
+
+Json capabilities() {
+  Json commands = Json::array();
+  for (const WorkspaceCommand& command : workspaceCommands()) {
+    commands.push_back(command.name);
+  }
+  Json caps = {
+      {"textDocumentSync",
+       {{"openClose", true}, {"change", 2}, {"save", {{"includeText", false}}}}},
+      {"hoverProvider", true},
+      {"completionProvider",
+       {{"triggerCharacters", Json::array({"\""})}, {"resolveProvider", false}}},
+      {"signatureHelpProvider",
+       {{"triggerCharacters", Json::array({" ", "(", ","})},
+        {"retriggerCharacters", Json::array({","})}}},
+      {"definitionProvider", true},
+      {"referencesProvider", true},
+      {"renameProvider", {{"prepareProvider", true}}},
+      {"codeActionProvider", {{"codeActionKinds", Json::array({"quickfix"})}}},
+      {"inlayHintProvider", true},
+      {"diagnosticProvider",
+       {{"identifier", "rcl"}, {"interFileDependencies", false}, {"workspaceDiagnostics", false}}},
+      {"executeCommandProvider", {{"commands", std::move(commands)}, {"workDoneProgress", true}}},
+  };
+  addOptionalCapabilities(caps);
+  return caps;
+}
+
+Json executeCommand(ServerState& state, const Json& params) {
+  const std::string name = params.at("command").get<std::string>();
+  const WorkspaceCommand* command = findWorkspaceCommand(name);
+  if (!command) {
+    throw ProtocolError(ErrorCode::InvalidParams, "unknown command '" + name + "'");
+  }
+  const Json* arguments = find(params, {"arguments"});
+  if (!arguments || !arguments->is_array() || arguments->empty() || !(*arguments)[0].is_string()) {
+    throw ProtocolError(ErrorCode::InvalidParams,
+                        name + " takes the document URI as its first argument");
+  }
+  auto snapshot = state.snapshotOf((*arguments)[0].get<std::string>());
+  CommandContext context{*snapshot, state.settings, {}};
+  for (size_t i = 1; i < arguments->size(); ++i) {
+    const Json& argument = (*arguments)[i];
+    context.arguments.push_back(argument.is_string() ? argument.get<std::string>()
+                                                     : argument.dump());
+  }
+  // Work-done progress when the client asked for it with a token (LSP 3.15+).
+  const Json* token = find(params, {"workDoneToken"});
+  const bool progress = !command->progressTitle.empty() && token &&
+                        (token->is_string() || token->is_number_integer());
+  if (progress) {
+    state.transport.notify(
+        "$/progress",
+        {{"token", *token}, {"value", {{"kind", "begin"}, {"title", command->progressTitle}}}});
+  }
+  CommandOutput output;
+  try {
+    output = command->run(context);
+  } catch (...) {
+    if (progress) {
+      state.transport.notify("$/progress", {{"token", *token}, {"value", {{"kind", "end"}}}});
+    }
+    throw;
+  }
+  if (progress) {
+    state.transport.notify("$/progress", {{"token", *token}, {"value", {{"kind", "end"}}}});
+  }
+  if (output.runtimeDiagnostics) {
+    state.runtime[snapshot->uri] = {snapshot->version, std::move(*output.runtimeDiagnostics)};
+    publishDiagnostics(state, snapshot->uri);
+  }
+  return output.isJson ? Json::parse(output.text) : Json(output.text);
+}
+
+void didChangeConfiguration(ServerState& state, const Json& params) {
+  applySettings(state, params.is_object() && params.contains("settings") ? params["settings"]
+                                                                         : Json::object());
+}
+
+} // namespace
+
+void applySettings(ServerState& state, const Json& value) {
+  const Json& settings = value.is_object() && value.contains("rcl") ? value["rcl"] : value;
+  if (!settings.is_object()) {
+    return;
+  }
+  Settings next = state.settings;
+  if (settings.contains("world") && settings["world"].is_string()) {
+    next.worldPath = settings["world"].get<std::string>();
+  }
+  if (settings.contains("warnings") && settings["warnings"].is_boolean()) {
+    next.warnings = settings["warnings"].get<bool>();
+  }
+  if (settings.contains("robotProfile") && settings["robotProfile"].is_string()) {
+    next.robotProfile = settings["robotProfile"].get<std::string>();
+  }
+  if (settings.contains("docsUri") && settings["docsUri"].is_string()) {
+    next.docsUri = settings["docsUri"].get<std::string>();
+  }
+  std::shared_ptr<const CommandTable> table;
+  if (!next.robotProfile.empty()) {
+    std::string error;
+    table = loadRobotProfile(next.robotProfile, error);
+    if (!table) {
+      state.log.error(error + "; using the built-in command table");
+      state.transport.notify(
+          "window/showMessage",
+          {{"type", 1}, {"message", "rcl: " + error + "; using the built-in commands"}});
+    }
+  }
+  state.settings = std::move(next);
+  state.documents.setCompileSettings(std::move(table), state.settings.warnings);
+  for (const std::string& uri : state.documents.uris()) {
+    state.unpublished.insert(uri);
+  }
+}
+
+Json initialize(ServerState& state, const Json& params) {
+  if (!params.is_object()) {
+    throw ProtocolError(ErrorCode::InvalidParams, "initialize takes an InitializeParams object");
+  }
+  readClientCapabilities(state,
+                         params.contains("capabilities") ? params["capabilities"] : Json::object());
+  if (params.contains("initializationOptions")) {
+    applySettings(state, params["initializationOptions"]);
+  }
+  Json caps = capabilities();
+  caps["positionEncoding"] = state.encoding == PositionEncoding::Utf8 ? "utf-8" : "utf-16";
+  state.log.info(std::string("initialized; positions in ") +
+                 (state.encoding == PositionEncoding::Utf8 ? "utf-8" : "utf-16"));
+  return {{"capabilities", std::move(caps)},
+          {"serverInfo", {{"name", "rcl-lsp"}, {"version", RCL_VERSION}}}};
+}
+
+void addWorkspaceHandlers(HandlerTable& table) {
+  table.requests["workspace/executeCommand"] = executeCommand;
+  table.notifications["workspace/didChangeConfiguration"] = didChangeConfiguration;
+  addOptionalFeatureHandlers(table);
+}
+
+} // namespace rcl::lsp

@@ -1,0 +1,50 @@
+#include "analysis/signature_help.h"
+#include "annotated.h"
+
+#include <gtest/gtest.h>
+
+namespace rcl::lsp {
+namespace {
+
+using testing::Annotated;
+using testing::compile;
+
+std::optional<uint32_t> activeAt(std::string_view marked) {
+  const Annotated a(marked);
+  const auto unit = compile(a.code);
+  const auto info = signatureHelp(*unit, a.point());
+  if (!info) {
+    return std::nullopt;
+  }
+  return info->activeParameter;
+}
+
+TEST(SignatureHelp, TheLabelMarksEachArgument) {
+  const Annotated a("slam;\ngoto ^");
+  const auto unit = compile(a.code);
+  const auto info = signatureHelp(*unit, a.point());
+  ASSERT_TRUE(info);
+  EXPECT_EQ(info->label, "goto x, y, yaw");
+  ASSERT_EQ(info->parameters.size(), 3u);
+  const auto [begin, end] = info->parameters[2].label;
+  EXPECT_EQ(info->label.substr(begin, end - begin), "yaw");
+  EXPECT_NE(info->parameters[2].documentation.find("-360 <= yaw <= 360"), std::string::npos);
+}
+
+TEST(SignatureHelp, TheActiveArgumentFollowsTheCommas) {
+  EXPECT_EQ(activeAt("slam;\ngoto 1^"), 0u);
+  EXPECT_EQ(activeAt("slam;\ngoto 1, ^"), 1u);
+  EXPECT_EQ(activeAt("slam;\ngoto 1, (2), ^"), 2u);
+  EXPECT_EQ(activeAt("slam;\ngoto (1, 2, ^"), 2u);
+  EXPECT_EQ(activeAt("p = get_position(^"), 0u);
+  EXPECT_EQ(activeAt("set_grip ^"), 0u);
+}
+
+TEST(SignatureHelp, NoneOutsideArgumentsOrForBareCommands) {
+  EXPECT_FALSE(activeAt("slam^;\n"));
+  EXPECT_FALSE(activeAt("forward 1;\n^"));
+  EXPECT_FALSE(activeAt("x = 1^;\n"));
+}
+
+} // namespace
+} // namespace rcl::lsp
