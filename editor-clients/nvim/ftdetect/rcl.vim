@@ -1,0 +1,2 @@
+" RCL programs are *.rcl files.
+autocmd BufRead,BufNewFile *.rcl setfiletype rcl
