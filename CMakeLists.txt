@@ -17,10 +17,22 @@ option(RCL_BUILD_BENCHMARKS "Build the Google Benchmark performance suite" ON)
 option(RCL_BUILD_VERIFIER "Build the runtime verifier (needs FCL, OMPL, OctoMap, urdfdom)" ON)
 option(RCL_BUILD_LSP "Build the language server" ON)
 option(RCL_SANITIZE "Build with the given sanitizers, e.g. address,undefined" "")
+option(RCL_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 
 if(RCL_SANITIZE)
-  add_compile_options(-fsanitize=${RCL_SANITIZE} -fno-omit-frame-pointer)
+  # A sanitizer report fails the test that triggered it instead of scrolling past.
+  add_compile_options(-fsanitize=${RCL_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=${RCL_SANITIZE})
+endif()
+
+# Fuzzing instruments every library for coverage; only the fuzz targets (tests/fuzz) link the
+# libFuzzer driver. The `fuzz` preset adds RCL_SANITIZE=address,undefined.
+if(RCL_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "RCL_BUILD_FUZZERS needs clang (libFuzzer): configure with "
+                        "-DCMAKE_CXX_COMPILER=clang++ or the `fuzz` preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # ccache, when installed, makes rebuilds in several build directories (presets, sanitizers,
@@ -43,6 +55,13 @@ add_subdirectory(compiler)
 if(RCL_BUILD_VERIFIER AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/verifier/CMakeLists.txt)
   add_subdirectory(verifier)
 endif()
+# rclc gets its verifier subcommands (verify, --world) only when the verifier is built.
+if(TARGET rcl_verifier_commands)
+  target_link_libraries(rclc PRIVATE rcl_verifier_commands)
+  target_compile_definitions(rclc PRIVATE RCL_HAVE_VERIFIER=1)
+else()
+  target_sources(rclc PRIVATE compiler/driver/no_world.cpp)
+endif()
 if(RCL_BUILD_LSP AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/lsp/CMakeLists.txt)
   add_subdirectory(lsp)
 endif()
@@ -50,4 +69,11 @@ endif()
 if(RCL_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(RCL_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
+endif()
+
+# Editor clients: the rcl-vsix target and the tests in real editors (editor-clients/).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor-clients/CMakeLists.txt)
+  add_subdirectory(editor-clients)
 endif()

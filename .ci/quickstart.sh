@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's first command: installs what rcl needs, builds it, and runs the main job on the
-# bundled example: check an LLM-written program and print its diagnostics.
+# bundled example: check an LLM-written program and print its diagnostics, then verify and run
+# the corrected one against the example world.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/install-deps.sh
@@ -19,3 +20,11 @@ echo "== rclc check examples/programs/fetch_bottle.rcl  (the corrected program)"
 echo
 echo "== rclc cfg --format dot examples/programs/fetch_bottle.rcl | head"
 "$RCLC" cfg examples/programs/fetch_bottle.rcl | head -n 12
+echo
+WORLD=examples/world/rcl-world.yaml
+echo "== rclc verify examples/programs/fetch_bottle.rcl --world $WORLD  (one pass of Algorithm 1)"
+"$RCLC" verify examples/programs/fetch_bottle.rcl --world "$WORLD"
+echo
+echo "== rclc run examples/programs/fetch_bottle.rcl --world $WORLD  (the loop on the simulated robot)"
+"$RCLC" run examples/programs/fetch_bottle.rcl --world "$WORLD" --svg "${RCL_BUILD_DIR:-build}/fetch_bottle_run.svg"
+echo "(picture: ${RCL_BUILD_DIR:-build}/fetch_bottle_run.svg)"

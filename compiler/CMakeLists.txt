@@ -87,6 +87,19 @@ add_library(rcl_codegen STATIC codegen/python_emitter.cpp codegen/python_literal
 target_include_directories(rcl_codegen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rcl_codegen PUBLIC rcl_parser rcl_grammar rcl_source)
 
+# --- the formatter (rclc format, the language server's formatting) ---------------------------
+# The comments between tokens (format/comments.h) are for every tool that shows or keeps them
+# (the formatter, the language server's semantic tokens and folding), so rcl_compiler carries
+# them.
+add_library(rcl_comments STATIC format/comments.cpp)
+target_include_directories(rcl_comments PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rcl_comments PUBLIC rcl_lexer)
+target_link_libraries(rcl_compiler PUBLIC rcl_comments)
+
+add_library(rcl_format STATIC format/formatter.cpp format/spacing.cpp)
+target_include_directories(rcl_format PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rcl_format PUBLIC rcl_compiler)
+
 # --- rclc ------------------------------------------------------------------------------------
 # CLI11 is expensive to compile (~7 s per file): only main.cpp and the subcommand files see it.
 add_executable(rclc
@@ -96,8 +109,10 @@ add_executable(rclc
   driver/feedback_command.cpp
   driver/compile_command.cpp
   driver/prompt_command.cpp
+  driver/format_command.cpp
   driver/source_input.cpp
   driver/terminal.cpp)
 target_include_directories(rclc PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rclc PRIVATE RCL_VERSION="${RCL_VERSION_STRING}")
-target_link_libraries(rclc PRIVATE rcl_compiler rcl_codegen rcl_prompt rcl_diagnostics CLI11::CLI11)
+target_link_libraries(rclc PRIVATE rcl_compiler rcl_codegen rcl_prompt rcl_format rcl_diagnostics
+                                   CLI11::CLI11)

@@ -20,6 +20,17 @@ endforeach()
 
 add_subdirectory(golden)
 add_subdirectory(cli)
+# The repair loop against a scripted LLM server, and the MCP server with a scripted client.
+if(RCL_BUILD_VERIFIER)
+  add_subdirectory(repair)
+endif()
+if(RCL_BUILD_LSP AND RCL_BUILD_VERIFIER)
+  add_subdirectory(mcp)
+endif()
+if(RCL_BUILD_LSP)
+  add_subdirectory(lsp_client)
+endif()
+add_subdirectory(fuzz)
 
 if(RCL_BUILD_BENCHMARKS)
   add_subdirectory(bench)

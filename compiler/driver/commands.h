@@ -19,5 +19,12 @@ Runner addCfgCommand(CLI::App& app);
 Runner addFeedbackCommand(CLI::App& app);
 Runner addCompileCommand(CLI::App& app);
 Runner addPromptCommand(CLI::App& app);
+Runner addFormatCommand(CLI::App& app);
+/// rclc verify: defined by the verifier (verifier/commands/), present when RCL_HAVE_VERIFIER.
+Runner addVerifyCommand(CLI::App& app);
+/// rclc repair: the LLM repair loop (verifier/commands/repair_command.cpp), with the verifier.
+Runner addRepairCommand(CLI::App& app);
+/// rclc run: the closed loop on the simulated robot (verifier/commands/run_command.cpp).
+Runner addRunCommand(CLI::App& app);
 
 } // namespace rcl::driver

@@ -14,6 +14,12 @@ int main(int argc, char** argv) {
   runners.push_back(rcl::driver::addFeedbackCommand(app));
   runners.push_back(rcl::driver::addCompileCommand(app));
   runners.push_back(rcl::driver::addPromptCommand(app));
+  runners.push_back(rcl::driver::addFormatCommand(app));
+#ifdef RCL_HAVE_VERIFIER
+  runners.push_back(rcl::driver::addVerifyCommand(app));
+  runners.push_back(rcl::driver::addRepairCommand(app));
+  runners.push_back(rcl::driver::addRunCommand(app));
+#endif
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -14,6 +14,10 @@ add_subdirectory(lexer)
 if(RCL_BUILD_VERIFIER AND TARGET rcl_motion)
   add_subdirectory(motion)
 endif()
+# A whole verification pass of 200 instructions on a 2000 x 2000 map (rcl-bench-verify).
+if(RCL_BUILD_VERIFIER AND TARGET rcl_runtime)
+  add_subdirectory(verifier)
+endif()
 
 # Keystroke-to-diagnostics over real stdio (ninja rcl-lsp-keystroke-bench; see lsp/README.md).
 if(RCL_BUILD_LSP)

@@ -6,3 +6,10 @@ if(NOT RCL_CLI_PYTHON)
 endif()
 add_test(NAME rclc_check_cli COMMAND ${RCL_CLI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.py
          $<TARGET_FILE:rclc>)
+add_test(NAME rclc_format_cli COMMAND ${RCL_CLI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/format_cli.py
+         $<TARGET_FILE:rclc>)
+# The verifier's subcommands (verify, run, feedback --world, prompt --world) on the example world.
+if(TARGET rcl_verifier_commands)
+  add_test(NAME rclc_verify_cli COMMAND ${RCL_CLI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/verify_cli.py
+           $<TARGET_FILE:rclc> ${PROJECT_SOURCE_DIR})
+endif()

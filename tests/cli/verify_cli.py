@@ -117,6 +117,14 @@ def main():
                "the hidden box is found after exploring, at line 6", r)
         expect(doc["collisions"] == 0, "and never hit", r)
 
+        # A hidden object shows up once the simulated LiDAR sees it, through the narrow door.
+        r = rclc("run", os.path.join(programs, "explore_find_remote.rcl"), "--world", world,
+                 "--format", "json")
+        doc = json.loads(r.stdout)
+        revealed = [o for round_ in doc["rounds"] for o in round_["revealedObjects"]]
+        expect(r.returncode == 0 and doc["status"] == "complete" and "remote" in revealed
+               and doc["collisions"] == 0, "the remote is found by exploring", r)
+
         r = rclc("run", wall, "--world", world)
         expect(r.returncode == 1 and "status: error" in r.stdout, "run human output", r)
 
