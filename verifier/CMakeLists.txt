@@ -39,6 +39,7 @@ add_library(rcl_verifier_commands STATIC
   commands/verify_command.cpp
   commands/run_command.cpp
   commands/world_support.cpp
+  commands/world_input.cpp
   commands/repair_command.cpp)
 target_include_directories(rcl_verifier_commands PRIVATE ${PROJECT_SOURCE_DIR}/compiler)
 target_link_libraries(rcl_verifier_commands

@@ -1,12 +1,11 @@
 // rclc repair --task TEXT --world W --endpoint URL [--model M] [--max-iterations N] [--log F]:
 // the VeBot repair loop against an OpenAI-compatible chat endpoint (verifier/repair/).
 // Progress goes to stderr, the passing program to stdout.
+#include "commands/world_input.h"
 #include "driver/commands.h"
 #include "picture/output_file.h"
 #include "repair/repair_log.h"
 #include "repair/repair_loop.h"
-#include "world/load_error.h"
-#include "world/world_loader.h"
 
 #include <CLI/CLI.hpp>
 #include <cstdlib>
@@ -26,11 +25,8 @@ struct RepairCommandOptions {
 };
 
 int runRepair(RepairCommandOptions options) {
-  std::unique_ptr<verifier::World> world;
-  try {
-    world = std::make_unique<verifier::World>(verifier::loadWorld(options.world));
-  } catch (const verifier::LoadError& e) {
-    std::cerr << "rclc: " << e.what() << "\n";
+  const std::unique_ptr<verifier::World> world = loadWorldFile(options.world);
+  if (!world) {
     return 2;
   }
   // The key comes from the environment so it stays out of shell history and logs.

@@ -2,6 +2,7 @@
 // VeBot Fig. 4 on the simulated robot: verify, generate the verified segment's Python, execute it
 // in the simulator (truth map), update the runtime data, resume, until the program completes,
 // fails, or stops making progress.
+#include "commands/world_input.h"
 #include "diagnostics/render.h"
 #include "diagnostics/render_json.h"
 #include "driver/commands.h"
@@ -15,8 +16,6 @@
 #include "runtime/verification_json.h"
 #include "runtime/verifier.h"
 #include "simulator/simulator.h"
-#include "world/load_error.h"
-#include "world/world_loader.h"
 
 #include <CLI/CLI.hpp>
 #include <cmath>
@@ -70,11 +69,8 @@ int runLoop(const RunOptions& options) {
     return 2;
   }
   const Compilation& compilation = *compiled;
-  std::unique_ptr<verifier::World> world;
-  try {
-    world = std::make_unique<verifier::World>(verifier::loadWorld(options.world));
-  } catch (const verifier::LoadError& e) {
-    std::cerr << "rclc: " << e.what() << "\n";
+  const std::unique_ptr<verifier::World> world = loadWorldFile(options.world);
+  if (!world) {
     return 2;
   }
   const bool json = options.format == "json";

@@ -1,6 +1,7 @@
 // rclc verify FILE --world W [--format human|json|llm]: one pass of the runtime verifier
 // (Algorithm 1) from the world's start state. A program with compile errors is not verified:
 // its diagnostics are reported, with status "error".
+#include "commands/world_input.h"
 #include "diagnostics/render.h"
 #include "driver/commands.h"
 #include "driver/source_input.h"
@@ -10,8 +11,6 @@
 #include "runtime/runtime_diagnostics.h"
 #include "runtime/verification_json.h"
 #include "runtime/verifier.h"
-#include "world/load_error.h"
-#include "world/world_loader.h"
 
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -77,11 +76,8 @@ int runVerify(const VerifyOptions& options) {
     return 2;
   }
   const Compilation& compilation = *compiled;
-  std::unique_ptr<verifier::World> world;
-  try {
-    world = std::make_unique<verifier::World>(verifier::loadWorld(options.world));
-  } catch (const verifier::LoadError& e) {
-    std::cerr << "rclc: " << e.what() << "\n";
+  const std::unique_ptr<verifier::World> world = loadWorldFile(options.world);
+  if (!world) {
     return 2;
   }
   verifier::VerificationResult result;
