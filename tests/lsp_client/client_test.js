@@ -241,7 +241,7 @@ async function main() {
                                 {textDocument: {uri, version}, contentChanges: [{text: wall}]});
     await diagnosticsOf(version);
     const progress = [];
-    connection.onNotification(lsp.WorkDoneProgress.type, (p) => progress.push(p));
+    connection.onProgress(lsp.WorkDoneProgress.type, 'verify-1', (value) => progress.push(value));
     const published = new Promise((resolve) => waiters.set(version, resolve));
     diagnostics.delete(version);
     const result = await connection.sendRequest(lsp.ExecuteCommandRequest.type, {
@@ -255,7 +255,8 @@ async function main() {
     const runtime = (await published).filter((d) => d.code === 'R001');
     assert.strictEqual(runtime.length, 1, 'R001 is published beside the compile diagnostics');
     assert.strictEqual(runtime[0].range.start.line, 2);
-    assert.ok(progress.length >= 2, 'work-done progress begins and ends');
+    assert.deepStrictEqual(progress.map((p) => p.kind), ['begin', 'end'],
+                           'work-done progress begins and ends');
     const fixes = await connection.sendRequest(lsp.CodeActionRequest.type, {
       textDocument: {uri}, range: runtime[0].range, context: {diagnostics: [runtime[0]]}});
     const safe = fixes.find((a) => a.title.startsWith('Drive'));

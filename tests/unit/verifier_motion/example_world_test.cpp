@@ -57,7 +57,7 @@ TEST(ExampleWorld, NarrowDoorwayPassesOnlyHeadingEastOrWest) {
   // circumscribed circle (0.71 m). README: goto 3.8, 6.225, 0 then 5.3, 6.225, 0 is free.
   const auto through = planPath(house().truth, robot(), {3.8, 6.225, 0}, {5.3, 6.225, 0});
   ASSERT_EQ(through.verdict, PV::Reachable) << through.reason;
-  EXPECT_EQ(through.method, "lattice (x, y, yaw)");
+  EXPECT_TRUE(isNarrowPassageStage(through.method)) << through.method;
   EXPECT_EQ(pathProblem(house().truth, robot(), through.path), "");
   // A robot 0.59 m wide (0.12 m more margin each side) cannot enter the bedroom at all:
   // doorway 3 is its only way in.

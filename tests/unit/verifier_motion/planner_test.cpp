@@ -73,7 +73,7 @@ TEST(PlanPath, DoorwayBetweenInscribedAndCircumscribedNeedsTheRightYaw) {
   const OccupancyGrid map = twoRooms(1.7, 2.25); // 0.55 m: passable heading east or west only
   const auto plan = planPath(map, kRobot, kStart, kGoal);
   ASSERT_EQ(plan.verdict, V::Reachable) << plan.reason;
-  EXPECT_EQ(plan.method, "lattice (x, y, yaw)");
+  EXPECT_TRUE(isNarrowPassageStage(plan.method)) << plan.method;
   expectValidPath(map, kRobot, plan, kStart, kGoal);
   for (const Pose2D& p : plan.path) {
     if (p.x > 3.8 && p.x < 4.2) {
@@ -187,7 +187,7 @@ TEST(PlanPath, RotatedMapOrigin) {
   const Pose2D goal = toMap(6, 2, 0);
   const auto plan = planPath(map, kRobot, start, goal);
   ASSERT_EQ(plan.verdict, V::Reachable) << plan.reason;
-  EXPECT_EQ(plan.method, "lattice (x, y, yaw)");
+  EXPECT_TRUE(isNarrowPassageStage(plan.method)) << plan.method;
   expectValidPath(map, kRobot, plan, start, goal);
 }
 

@@ -205,7 +205,7 @@ TEST(Property, RectangleVerdictsBracketTheGridBounds) {
     }
     if (plan.verdict == V::Reachable) {
       EXPECT_EQ(pathProblem(map, robot, plan.path), "") << "trial " << trial;
-      decidedByLattice += plan.method == "lattice (x, y, yaw)";
+      decidedByLattice += isNarrowPassageStage(plan.method);
     }
   }
   EXPECT_GT(decidedByLattice, 0); // the narrow-passage stage was exercised

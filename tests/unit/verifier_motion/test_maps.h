@@ -33,6 +33,12 @@ bool rasterMotionBlocked(const OccupancyGrid& map, const Footprint& footprint, P
 
 /// "" when every leg of the path (a turn in place or a straight move at one yaw) is free by
 /// rasterBlocked at a twentieth of a cell, else which leg failed.
+/// Whether a plan was decided by the narrow-passage stage (planner.h step 4): OMPL SE2, whose
+/// path the sweeps re-checked, or the exact lattice when OMPL found none.
+inline bool isNarrowPassageStage(const std::string& method) {
+  return method.rfind("OMPL SE2", 0) == 0 || method == "lattice (x, y, yaw)";
+}
+
 std::string pathProblem(const OccupancyGrid& map, const Footprint& footprint,
                         const std::vector<Pose2D>& path);
 
