@@ -64,10 +64,18 @@ std::optional<Diagnostic> checkRanges(const CommandSite& site, const RuntimeData
   }
   for (size_t i = 0; i < site.info.args.size() && i < numbers.size(); ++i) {
     const CommandArg& arg = site.info.args[i];
-    if (arg.type != ValueType::Number || !arg.range.bounded()) {
+    if (arg.type != ValueType::Number) {
       continue;
     }
-    if (!std::isfinite(numbers[i]) || !arg.range.contains(numbers[i])) {
+    // A literal of 400 digits reads as infinity, and 1 / 1e-320 overflows: no motion or pose
+    // can take such a value, bounded argument or not.
+    if (!std::isfinite(numbers[i])) {
+      return runtimeError(codes::RuntimeRange, site.node->range,
+                          "'" + site.text + "' gets " + arg.name +
+                              " = a number too large to represent",
+                          data, "use a value of ordinary size");
+    }
+    if (arg.range.bounded() && !arg.range.contains(numbers[i])) {
       return runtimeError(codes::RuntimeRange, site.node->range,
                           "'" + site.text + "' gets " + arg.name + " = " +
                               formatNumber(numbers[i]) + ", outside its range " +

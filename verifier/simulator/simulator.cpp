@@ -102,11 +102,9 @@ RuntimeValue Simulator::answer(const Node* query, const QueryResults& inner) {
     return RuntimeValue::string(nextUserInput_ < inputs.size() ? inputs[nextUserInput_++] : "");
   }
   if (name == "get_position" && query->children.size() == 1) {
-    EvaluationContext context = evaluationContext(compilation_, runtimeData());
     RuntimeData data = runtimeData();
-    data.queryResults = inner;
-    context = evaluationContext(compilation_, data);
-    const Evaluation object = evaluate(query->child(0), context);
+    data.queryResults = inner; // the answers to queries inside the argument
+    const Evaluation object = evaluate(query->child(0), evaluationContext(compilation_, data));
     if (object.known() && object.value.isString()) {
       for (const WorldObject& o : detectedObjects()) {
         if (o.name == object.value.asString()) {

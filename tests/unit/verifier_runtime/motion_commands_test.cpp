@@ -189,5 +189,14 @@ TEST(MotionCommands, ComputedArgumentOutOfRangeIsR011) {
   EXPECT_THAT(d.message, HasSubstr("distance = -1, outside its range distance > 0"));
 }
 
+TEST(MotionCommands, AnInfiniteCoordinateIsR011NotACrash) {
+  const World world = roomWorld();
+  // 400 digits read as infinity: the planner must never see it.
+  auto c = compile("slam;\ngoto 1" + std::string(400, '0') + ", 1, 0;\n");
+  const Diagnostic d = onlyError(verifyProgram(*c, world));
+  EXPECT_EQ(d.code, codes::RuntimeRange);
+  EXPECT_THAT(d.message, HasSubstr("too large to represent"));
+}
+
 } // namespace
 } // namespace rcl::verifier::test
