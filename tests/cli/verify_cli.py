@@ -8,6 +8,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import xml.etree.ElementTree as ElementTree
 
 FAILURES = []
 
@@ -109,6 +110,17 @@ def main():
                 expect(False, f"round {i} python parses: {e}")
         said = [s for round_ in doc["rounds"] for s in round_["said"]]
         expect(said == ["I put the bottle on the coffee table."], "the robot says the success line", r)
+
+        # run --svg: every round on the map as the robot revealed it.
+        picture = os.path.join(tmp, "run.svg")
+        r = rclc("run", fetch, "--world", world, "--svg", picture)
+        try:
+            root = ElementTree.parse(picture).getroot()
+            tags = {element.tag.split("}")[-1] for element in root.iter()}
+            expect(r.returncode == 0 and root.tag.endswith("svg") and "polyline" in tags
+                   and "rect" in tags, "run --svg draws the map and the paths", r)
+        except (OSError, ElementTree.ParseError) as e:
+            expect(False, f"run --svg writes a well-formed SVG: {e}", r)
 
         r = rclc("run", box, "--world", world, "--format", "json")
         doc = json.loads(r.stdout)
