@@ -7,16 +7,16 @@ namespace rcl {
 
 std::string_view toString(NodeKind kind) {
   static constexpr std::string_view names[] = {
-      "Program", "Block", "Assign", "Command", "Break", "Continue", "Pass", "If", "While", "For",
-      "Number", "String", "Bool", "Name", "Tuple", "List", "Unary", "Binary", "Index", "Query",
-      "Error"};
+      "Program", "Block", "Assign", "Command", "Break",  "Continue", "Pass",
+      "If",      "While", "For",    "Number",  "String", "Bool",     "Name",
+      "Tuple",   "List",  "Unary",  "Binary",  "Index",  "Query",    "Error"};
   return names[static_cast<size_t>(kind)];
 }
 
 std::string_view toString(Op op) {
-  static constexpr std::string_view names[] = {"",   "+",  "-",  "*",  "/",      "%",   "==",
-                                               "!=", "<",  "<=", ">",  ">=",     "in",  "not in",
-                                               "and", "or", "-", "+", "not"};
+  static constexpr std::string_view names[] = {"",    "+",  "-",  "*", "/",  "%",  "==",
+                                               "!=",  "<",  "<=", ">", ">=", "in", "not in",
+                                               "and", "or", "-",  "+", "not"};
   return names[static_cast<size_t>(op)];
 }
 
@@ -31,18 +31,29 @@ constexpr size_t kPooledBlocks = 128; // at most 32 MiB kept for reuse
 
 using Block = std::unique_ptr<std::byte[]>;
 
-std::vector<Block>& blockPool() {
-  thread_local std::vector<Block> pool;
-  return pool;
+/// The blocks kept for reuse on this thread. A tree may outlive the pool: one held by a
+/// static object is destroyed after the thread's thread_locals, so the pool says when it is
+/// gone and such a tree frees its blocks instead (found by ASan).
+thread_local bool tPoolAlive = false; // trivially destructible: readable even at exit
+
+struct BlockPool {
+  std::vector<Block> blocks;
+  BlockPool() { tPoolAlive = true; }
+  ~BlockPool() { tPoolAlive = false; }
+};
+
+BlockPool* blockPool() {
+  thread_local BlockPool pool;
+  return tPoolAlive ? &pool : nullptr;
 }
 
 Block takeBlock() {
-  auto& pool = blockPool();
-  if (pool.empty()) {
+  BlockPool* pool = blockPool();
+  if (pool == nullptr || pool->blocks.empty()) {
     return std::make_unique_for_overwrite<std::byte[]>(kBlockSize); // no zeroing
   }
-  Block block = std::move(pool.back());
-  pool.pop_back();
+  Block block = std::move(pool->blocks.back());
+  pool->blocks.pop_back();
   return block;
 }
 
@@ -55,10 +66,10 @@ struct SyntaxTree::Arena {
   std::deque<std::string> strings;
 
   ~Arena() {
-    auto& pool = blockPool();
+    BlockPool* pool = blockPool();
     for (Block& block : blocks) {
-      if (pool.size() < kPooledBlocks) {
-        pool.push_back(std::move(block));
+      if (pool != nullptr && pool->blocks.size() < kPooledBlocks) {
+        pool->blocks.push_back(std::move(block));
       }
     }
   }
