@@ -145,7 +145,7 @@ std::optional<ArmContact> findArmCollision(const RobotModel& robot,
       for (std::size_t i = 0; i < result.numContacts(); ++i) {
         const Eigen::Vector3d point = result.getContact(i).pos;
         if (!filtered || !grasp->contains(point)) {
-          return ArmContact{link.link, point};
+          return ArmContact{link.link, point, {}}; // the OctoMap: no robot link
         }
       }
     }

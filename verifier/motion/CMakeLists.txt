@@ -23,3 +23,9 @@ add_library(rcl_motion STATIC
 target_include_directories(rcl_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(rcl_motion PUBLIC rcl_world PRIVATE fcl ${RCL_OMPL_LIBRARY})
 target_include_directories(rcl_motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+
+# The distance transform is the first goto's cost on every new SLAM map; its row sweeps are
+# branch-free min/add loops that GCC vectorizes only at -O3 (RelWithDebInfo builds at -O2).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(clearance.cpp PROPERTIES COMPILE_OPTIONS "-O3")
+endif()

@@ -11,11 +11,12 @@ namespace {
 
 // Per-thread scratch reused across searches: a stamp marks the entries of the current search,
 // so a search on a large map touches only the cells it expands instead of clearing 4 M floats.
+// Cost and parent are read only where the stamp is current, so they are never zeroed.
 struct Scratch {
-  std::vector<std::uint32_t> stamp;
-  std::vector<float> cost;
-  std::vector<std::int32_t> parent;
-  std::vector<std::uint32_t> goalStamp;
+  PageVector<std::uint32_t> stamp;
+  PageVector<float> cost;
+  PageVector<std::int32_t> parent;
+  PageVector<std::uint32_t> goalStamp;
   std::uint32_t current = 0;
 
   void prepare(std::size_t cells) {

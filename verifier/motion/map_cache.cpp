@@ -7,7 +7,7 @@
 namespace rcl::verifier::motion {
 namespace {
 
-// Each entry of a 2000 x 2000 map holds about 48 MB (80 MB with the optimistic side), so only
+// Each entry of a 2000 x 2000 map holds about 20 MB (40 MB with the optimistic side), so only
 // a few are kept: the SLAM map being checked, the previous version, the truth map.
 constexpr std::size_t kEntries = 4;
 
@@ -23,8 +23,9 @@ Cache& cache() {
 
 int windowFor(double outerCells) {
   const double window = std::ceil(outerCells) + 1;
-  if (!(window < 30000)) {
-    throw std::invalid_argument("motion planner: the footprint spans more than 30000 cells");
+  // Past 20000 cells the clearance values (4 d^2, doubled for the cap) no longer fit 32 bits.
+  if (!(window < 20000)) {
+    throw std::invalid_argument("motion planner: the footprint spans more than 20000 cells");
   }
   return static_cast<int>(window);
 }

@@ -4,8 +4,8 @@
 #include "motion/grid_frame.h"
 #include "motion/grid_search.h"
 #include "motion/lattice.h"
-#include "motion/ompl_stage.h"
 #include "motion/map_cache.h"
+#include "motion/ompl_stage.h"
 
 #include <cmath>
 #include <limits>
@@ -106,9 +106,9 @@ public:
   static bool connected(const Regions& regions, const OccupancyGrid& map,
                         const std::vector<LatticeEnd>& a, const std::vector<LatticeEnd>& b) {
     for (const LatticeEnd& x : a) {
-      const auto lx = regions.label[map.index(x.node.cell)];
+      const auto lx = regions.label(map.index(x.node.cell));
       for (const LatticeEnd& y : b) {
-        if (lx >= 0 && lx == regions.label[map.index(y.node.cell)]) {
+        if (lx >= 0 && lx == regions.label(map.index(y.node.cell))) {
           return true;
         }
       }
@@ -218,7 +218,7 @@ public:
                           const Lattice& lattice) const {
     std::vector<std::int32_t> labels;
     for (const LatticeEnd& s : starts) {
-      const auto l = fields_->anyYaw.label[map_.index(s.node.cell)];
+      const auto l = fields_->anyYaw.label(map_.index(s.node.cell));
       if (l >= 0) {
         labels.push_back(l);
       }
@@ -227,16 +227,24 @@ public:
     double best = std::numeric_limits<double>::infinity();
     std::optional<Cell> bestCell;
     if (!labels.empty()) {
-      const auto& label = fields_->anyYaw.label;
-      for (std::size_t i = 0; i < label.size(); ++i) {
-        if (label[i] < 0 || std::find(labels.begin(), labels.end(), label[i]) == labels.end()) {
-          continue;
-        }
-        const Cell c = map_.cellAt(i);
-        const double d = std::hypot(c.x + 0.5 - g.x, c.y + 0.5 - g.y);
-        if (d < best) {
-          best = d;
-          bestCell = c;
+      // Row-major over the runs, and the smallest x among a run's nearest cells: the first
+      // nearest cell of a scan over every cell, so ties break as they always have.
+      const Regions& regions = fields_->anyYaw;
+      for (int y = 0; y < regions.height; ++y) {
+        for (auto k = regions.rowStart[y]; k < regions.rowStart[y + 1]; ++k) {
+          const Regions::Run& run = regions.runs[k];
+          if (std::find(labels.begin(), labels.end(), run.label) == labels.end()) {
+            continue;
+          }
+          const double wanted = std::isfinite(g.x) ? std::ceil(g.x - 1.0) : run.x0;
+          const double nearestX =
+              std::clamp(wanted, static_cast<double>(run.x0), static_cast<double>(run.x1 - 1));
+          const Cell c{static_cast<int>(nearestX), y};
+          const double d = std::hypot(c.x + 0.5 - g.x, c.y + 0.5 - g.y);
+          if (d < best) {
+            best = d;
+            bestCell = c;
+          }
         }
       }
     }

@@ -2,6 +2,7 @@
 // (the floor: under 50 ms) and cold (the clearance fields and regions built first), plus the
 // sweeps. The map is generated from a fixed seed: rooms of walls with doorways, scattered
 // furniture boxes, and an unknown band, so the search meets realistic clutter.
+#include "motion/clearance.h"
 #include "motion/map_cache.h"
 #include "motion/planner.h"
 #include "motion/sweep.h"
@@ -96,20 +97,44 @@ void BM_GotoWarm(benchmark::State& state) {
 }
 BENCHMARK(BM_GotoWarm)->Unit(benchmark::kMillisecond);
 
+// The first goto on a new map version, in a verifier that has planned before (the closed
+// loop: every round brings a new SLAM map): the clearance fields and regions are built, then
+// the search runs. The warm-up call outside the loop allocates the search's per-thread scratch
+// once, as a running verifier already has.
 void BM_GotoCold(benchmark::State& state) {
   const Footprint footprint = robot();
+  benchmark::DoNotOptimize(rcl::verifier::planPath(bigMap(), footprint, kStart, kGoal));
   for (auto _ : state) {
     rcl::verifier::motion::clearMapCache();
     auto result = rcl::verifier::planPath(bigMap(), footprint, kStart, kGoal);
     benchmark::DoNotOptimize(result.path.data());
   }
 }
-BENCHMARK(BM_GotoCold)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_GotoCold)->Unit(benchmark::kMillisecond)->Iterations(10);
+
+// The parts of the cold cost: the distance transform alone, and the whole per-map entry
+// (transform, passable cells, both region labellings).
+void BM_ClearanceTransform(benchmark::State& state) {
+  for (auto _ : state) {
+    auto c = rcl::verifier::motion::computeClearance(bigMap(),
+                                                     rcl::verifier::motion::Belief::Pessimistic, 9);
+    benchmark::DoNotOptimize(c.value.data());
+  }
+}
+BENCHMARK(BM_ClearanceTransform)->Unit(benchmark::kMillisecond);
+
+void BM_MapFields(benchmark::State& state) {
+  for (auto _ : state) {
+    rcl::verifier::motion::clearMapCache();
+    auto fields = rcl::verifier::motion::mapFields(bigMap(), 0.355, 0.225);
+    benchmark::DoNotOptimize(fields.get());
+  }
+}
+BENCHMARK(BM_MapFields)->Unit(benchmark::kMillisecond);
 
 // A goal walled in on the known map: the warm Unreachable verdict (regions, then the scan for
 // the nearest reachable pose, then the optimistic side).
-void BM_GotoUnreachableWarm(benchmark::State& state) {
-  const Footprint footprint = robot();
+const OccupancyGrid& walledMap() {
   static const OccupancyGrid walled = [] {
     OccupancyGrid grid = bigMap();
     for (int t = 1800; t <= 1900; ++t) {
@@ -127,7 +152,15 @@ void BM_GotoUnreachableWarm(benchmark::State& state) {
     }
     return grid;
   }();
-  const Pose2D goal{92.5, 92.5, 0};
+  return walled;
+}
+
+const Pose2D kWalledGoal{92.5, 92.5, 0};
+
+void BM_GotoUnreachableWarm(benchmark::State& state) {
+  const Footprint footprint = robot();
+  const OccupancyGrid& walled = walledMap();
+  const Pose2D goal = kWalledGoal;
   auto result = rcl::verifier::planPath(walled, footprint, kStart, goal);
   if (result.verdict != rcl::verifier::PlanResult::Verdict::Unreachable) {
     state.SkipWithError("the walled-in goal should be unreachable");
@@ -139,6 +172,19 @@ void BM_GotoUnreachableWarm(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_GotoUnreachableWarm)->Unit(benchmark::kMillisecond);
+
+// The same verdict on a new map version: both sides' fields (known, and unknown as free, to
+// rule out exploring) are built first.
+void BM_GotoUnreachableCold(benchmark::State& state) {
+  const Footprint footprint = robot();
+  benchmark::DoNotOptimize(rcl::verifier::planPath(walledMap(), footprint, kStart, kWalledGoal));
+  for (auto _ : state) {
+    rcl::verifier::motion::clearMapCache();
+    auto result = rcl::verifier::planPath(walledMap(), footprint, kStart, kWalledGoal);
+    benchmark::DoNotOptimize(result.nearestReachable);
+  }
+}
+BENCHMARK(BM_GotoUnreachableCold)->Unit(benchmark::kMillisecond)->Iterations(10);
 
 void BM_SweepStraight10m(benchmark::State& state) {
   const Footprint footprint = robot();
