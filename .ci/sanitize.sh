@@ -4,6 +4,8 @@
 # language server (lsp/: its transport is written from several threads; the tests of lsp/ run
 # senders and readers concurrently). Any sanitizer report fails the test that caused it
 # (-fno-sanitize-recover=all, halt_on_error). Set RCL_SANITIZE_ONLY=asan or tsan to run one.
+# The sanitizer presets build at -O1 -g1 (CMakePresets.json, sanitizer-base): the usual level for
+# ASan, line tables for its stack traces, and a build CI can afford beside the plain one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
