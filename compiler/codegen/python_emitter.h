@@ -49,14 +49,15 @@
 //   `elif` in the previous arm's else, and its compiler runs out of recursion depth near 1500
 //   arms ("maximum recursion depth exceeded during compilation").
 // - Limits Python itself has: a program nesting blocks deeper than kMaxBlockDepth or loops
-//   deeper than kMaxLoopDepth (CPython's 100 indentation levels and 20 nested loops) is
-//   refused rather than emitted as a module Python cannot compile.
+//   deeper than kMaxLoopDepth (CPython's 100 indentation levels and 20 nested loops,
+//   codegen/python_limits.h) is refused rather than emitted as a module Python cannot compile.
 // - Refusal. A tree with an error node or a flagged node anywhere (compound statements do not
 //   inherit their children's flags, so the whole tree is walked), a block where a statement is
 //   expected (an unexpected indent), a block with no statements (recovery's empty block),
 //   `break` / `continue` outside a loop, or a malformed node is refused: the result carries the
 //   first such node's range and a message, and no text.
 
+#include "codegen/python_limits.h"
 #include "grammar/command_table.h"
 #include "parser/ast.h"
 #include "source/source_text.h"
@@ -82,11 +83,6 @@ struct CodegenResult {
 
 /// Nesting depth of Python brackets and calls an expression may reach before it is split.
 inline constexpr int kMaxInlineDepth = 48;
-/// Deepest RCL block nesting emitted (the module's body is already one indentation level, and
-/// split conditions can add one more; CPython allows 99).
-inline constexpr int kMaxBlockDepth = 96;
-/// Deepest loop nesting emitted (CPython: "too many statically nested blocks" past 20).
-inline constexpr int kMaxLoopDepth = 20;
 /// Longest `if` / `elif` chain emitted as one; longer chains become a flat sequence of `if`s.
 inline constexpr size_t kMaxElifArms = 200;
 

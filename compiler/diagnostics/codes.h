@@ -46,6 +46,7 @@ inline constexpr std::string_view OperandType = "M006";
 inline constexpr std::string_view BreakOutsideLoop = "M007";
 inline constexpr std::string_view DivisionByZero = "M008";
 inline constexpr std::string_view NestedTooDeeply = "M009";
+inline constexpr std::string_view LoopsNestedTooDeeply = "M010"; // more than Python compiles
 // Semantic warnings
 inline constexpr std::string_view UnusedVariable = "M101";
 inline constexpr std::string_view UnreachableStatement = "M102";

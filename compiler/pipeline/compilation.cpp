@@ -19,7 +19,9 @@ Compilation::Compilation(SourceText source, CompileOptions options)
     }
   }
   omitted_ = cap.omitted();
-  omitted_.errors += parse_.omittedErrors; // the parser's own cap (kMaxSyntaxDiagnostics)
+  // The parser's and the analyser's own caps (kMaxSyntaxDiagnostics, kMaxSemanticDiagnostics).
+  omitted_.errors += parse_.omittedErrors;
+  omitted_ += semantics_.omitted; // analyse() was given options.warnings: it counted none
   diagnostics_ = cap.take();
 }
 

@@ -1,11 +1,13 @@
 #include "sema/analyzer.h"
 
+#include "codegen/python_limits.h"
+#include "diagnostics/codes.h"
+#include "sema/nesting.h"
+#include "support/spelling.h"
+
 #include <algorithm>
 #include <cmath>
 #include <unordered_set>
-
-#include "diagnostics/codes.h"
-#include "support/spelling.h"
 
 namespace rcl {
 
@@ -78,8 +80,15 @@ private:
   void checkRange(const Node* where, const CommandInfo& info, const CommandArg& arg, double value,
                   bool literal);
 
+  /// A diagnostic not yet kept, for callers that add fix-its or related places before keep().
+  Diagnostic diagnostic(std::string_view code, TextRange range, std::string message,
+                        std::string hint, Severity severity = Severity::Error) const;
+  /// Into the cap (kMaxSemanticDiagnostics), unless this is a quiet pass.
+  void keep(Diagnostic d);
   void report(std::string_view code, TextRange range, std::string message, std::string hint,
               Severity severity = Severity::Error);
+  /// The names assigned anywhere, sorted: the did-you-mean candidates, built once.
+  const std::vector<std::string>& assignedNames();
   std::string text(const Node* n) const { return std::string(source_.slice(n->range)); }
   uint32_t line(uint32_t offset) const { return source_.lineColumn(offset).line; }
 
@@ -87,19 +96,23 @@ private:
   const CommandTable& commands_;
   bool warnings_;
   SemanticModel model_;
+  DiagnosticCap kept_{kMaxSemanticDiagnostics};
 
   std::unordered_map<std::string_view, uint32_t> ids_;
   std::vector<VarState> vars_;
   std::vector<std::pair<uint32_t, VarState>> log_;
+  size_t openScopes_ = 0; // arms and loop bodies being analysed, which roll the log back
   CommandState ran_;
   std::vector<std::string> missingWhy_; // per command: a path on which it does not run
   std::unordered_set<std::string_view> assignedAnywhere_;
+  std::vector<std::string> assignedNames_; // sorted, built on the first undeclared use
+  bool assignedNamesBuilt_ = false;
+  size_t spellingBudget_ = kMaxSpellingComparisons; // did-you-mean comparisons left
   std::vector<bool> cleanlyDefined_; // assigned by a statement without errors
   std::unordered_set<std::string_view> readAnywhere_;
   std::vector<Loop> loops_;
   bool alive_ = true;
   bool reporting_ = true;
-  bool reportedNesting_ = false;
 };
 
 // --- state ---------------------------------------------------------------------------------
@@ -115,7 +128,11 @@ uint32_t Analyzer::varId(std::string_view name) {
 }
 
 void Analyzer::set(uint32_t var, VarState state) {
-  log_.emplace_back(var, vars_[var]);
+  // Only an open arm or loop body is ever rolled back. Outside them an undo entry would live to
+  // the end: 120 bytes per top-level assignment, 120 MB for a million lines.
+  if (openScopes_ > 0) {
+    log_.emplace_back(var, vars_[var]);
+  }
   vars_[var] = std::move(state);
 }
 
@@ -211,15 +228,8 @@ void Analyzer::joinInto(size_t base, const std::vector<Delta>& paths, const std:
 // --- statements ------------------------------------------------------------------------------
 
 void Analyzer::block(const Node* b, size_t depth) {
-  if (depth > kMaxNesting) {
-    if (!reportedNesting_ && reporting_) {
-      reportedNesting_ = true;
-      report(codes::NestedTooDeeply, b->range.empty() ? b->range : TextRange{b->range.begin, b->range.begin + 1},
-             "blocks are nested more than " + std::to_string(kMaxNesting) +
-                 " deep; rcl does not analyse deeper",
-             "split the program into flatter parts");
-    }
-    return;
+  if (depth > static_cast<size_t>(kMaxBlockDepth)) {
+    return; // checkNesting reported it (M009); nothing deeper is analysed
   }
   bool reportedHere = false;
   for (const Node* s : b->children) {
@@ -233,7 +243,7 @@ void Analyzer::block(const Node* b, size_t depth) {
         d.message = "this statement can never run: the code before it always leaves this block";
         d.hint = "remove it, or move it before the 'break', 'continue' or endless loop";
         d.unnecessary = true;
-        model_.diagnostics.push_back(std::move(d));
+        keep(std::move(d));
       }
       reportedHere = true;
       continue;
@@ -323,6 +333,7 @@ void Analyzer::ifStatement(const Node* s, size_t depth) {
   const size_t base = log_.size();
   const CommandState before = ran_;
   std::vector<Delta> paths;
+  ++openScopes_;
   for (size_t i = 0; i < arms; ++i) {
     block(s->children[2 * i + 1], depth + 1);
     paths.push_back(capture(base));
@@ -339,6 +350,7 @@ void Analyzer::ifStatement(const Node* s, size_t depth) {
   } else {
     paths.push_back({{}, before, true}); // no arm taken
   }
+  --openScopes_;
   const std::string why = "when " + std::string(s->hasElse() || arms > 1 ? "some branch" : "the condition") +
                           " of the 'if' on line " + std::to_string(line(s->range.begin)) +
                           (s->hasElse() || arms > 1 ? " is taken" : " is false");
@@ -384,6 +396,7 @@ void Analyzer::loop(const Node* s, size_t depth) {
   if (wasReporting) {
     reporting_ = false;
     loops_.push_back({base, {}, {}});
+    ++openScopes_;
     loopBody(s, depth, element);
     std::vector<Delta> paths{capture(base)};
     for (Delta& d : loops_.back().continues) {
@@ -391,6 +404,7 @@ void Analyzer::loop(const Node* s, size_t depth) {
     }
     loops_.pop_back();
     rollback(base);
+    --openScopes_;
     ran_ = before;
     alive_ = true;
     paths.push_back({{}, before, true}); // zero runs
@@ -402,10 +416,12 @@ void Analyzer::loop(const Node* s, size_t depth) {
   const size_t headBase = log_.size();
   const CommandState head = ran_;
   loops_.push_back({headBase, {}, {}});
+  ++openScopes_;
   loopBody(s, depth, element);
   Loop done = std::move(loops_.back());
   loops_.pop_back();
   rollback(headBase);
+  --openScopes_;
   ran_ = head;
   alive_ = true;
   std::vector<Delta> exits;
@@ -423,7 +439,7 @@ void Analyzer::loop(const Node* s, size_t depth) {
     d.range = {s->range.begin, condition->range.end};
     d.message = "'while True' has no 'break': the loop never ends and the robot never stops";
     d.hint = "add a 'break' when the task is done, or loop while a condition holds";
-    model_.diagnostics.push_back(std::move(d));
+    keep(std::move(d));
   }
   joinInto(headBase, exits, why);
 }
@@ -461,17 +477,18 @@ void Analyzer::command(const Node* c) {
         hint = prerequisite == "slam" ? "add 'slam;' before the first goto or approach"
                                       : "add '" + prerequisite + "' before this " + info.name;
       }
-      report(codes::MissingPrerequisite, c->range, message, hint);
+      Diagnostic d = diagnostic(codes::MissingPrerequisite, c->range, message, hint);
       // The fix: insert the prerequisite on its own line before this command.
       const uint32_t lineStart = source_.lineStart(source_.lineOf(c->range.begin));
       const std::string indent(source_.slice({lineStart, c->range.begin}));
       const bool onlySpaces = indent.find_first_not_of(" \t") == std::string::npos;
       const CommandInfo* pre = commands_.find(prerequisite);
       if (onlySpaces && pre && pre->shape == CommandShape::Bare) {
-        model_.diagnostics.back().fixes.push_back(
-            {"Insert '" + prerequisite + ";' before this " + info.name, {c->range.begin, c->range.begin},
-             prerequisite + ";\n" + indent});
+        d.fixes.push_back({"Insert '" + prerequisite + ";' before this " + info.name,
+                           {c->range.begin, c->range.begin},
+                           prerequisite + ";\n" + indent});
       }
+      keep(std::move(d));
     }
     // From here on the analysis assumes it holds: one report per path.
     ran_.must |= bit(*index);
@@ -535,16 +552,20 @@ void Analyzer::checkRange(const Node* where, const CommandInfo& info, const Comm
   if (!arg.range.bounded() || arg.range.contains(value)) {
     return;
   }
+  if (!reporting_) {
+    return; // a quiet pass: nothing to report, nothing to attach a fix to
+  }
   // -0.3 is written as a literal too.
   literal = literal || (where->kind == NodeKind::Unary && where->child(0)->kind == NodeKind::Number);
-  report(codes::ArgumentRange, where->range,
-         info.name + " needs " + arg.range.describe(arg.name) + (arg.unit.empty() ? "" : " (" + arg.unit + ")") +
-             ", got " + formatNumber(value) +
-             (literal ? "" : " (the value of '" + text(where) + "')"),
-         "use a " + arg.name + " in that range" +
-             (arg.range.minExclusive && arg.range.min && *arg.range.min == 0 && value <= 0
-                  ? std::string("; a negative ") + arg.name + " is not allowed"
-                  : std::string()));
+  Diagnostic d =
+      diagnostic(codes::ArgumentRange, where->range,
+                 info.name + " needs " + arg.range.describe(arg.name) +
+                     (arg.unit.empty() ? "" : " (" + arg.unit + ")") + ", got " +
+                     formatNumber(value) + (literal ? "" : " (the value of '" + text(where) + "')"),
+                 "use a " + arg.name + " in that range" +
+                     (arg.range.minExclusive && arg.range.min && *arg.range.min == 0 && value <= 0
+                          ? std::string("; a negative ") + arg.name + " is not allowed"
+                          : std::string()));
   // A literal can be clamped into range when the bound it crossed is inclusive.
   if (literal) {
     std::optional<double> clamped;
@@ -554,10 +575,11 @@ void Analyzer::checkRange(const Node* where, const CommandInfo& info, const Comm
       clamped = *arg.range.min;
     }
     if (clamped) {
-      model_.diagnostics.back().fixes.push_back(
+      d.fixes.push_back(
           {"Change to " + formatNumber(*clamped), where->range, formatNumber(*clamped)});
     }
   }
+  keep(std::move(d));
 }
 
 // --- expressions -----------------------------------------------------------------------------
@@ -603,29 +625,36 @@ Value Analyzer::name(const Node* e) {
   if (reporting_) {
     const std::string n(e->text);
     if (!assignedAnywhere_.count(e->text)) {
-      std::vector<std::string> candidates(assignedAnywhere_.begin(), assignedAnywhere_.end());
-      std::sort(candidates.begin(), candidates.end());
-      const auto guess = closestMatch(n, candidates);
+      std::optional<std::string> guess;
+      const std::vector<std::string>& candidates = assignedNames();
+      if (candidates.size() <= spellingBudget_) {
+        spellingBudget_ -= candidates.size();
+        guess = closestMatch(n, candidates);
+      }
       if (guess) {
         // The misspelling is a use of the variable it stands for: no "unused" warning there.
         readAnywhere_.insert(*assignedAnywhere_.find(*guess));
       }
-      report(codes::UndeclaredVariable, e->range,
-             "undeclared variable '" + n + "'" + (guess ? "; did you mean '" + *guess + "'?" : ""),
-             guess ? "use '" + *guess + "', or assign '" + n + "' before this line"
-                   : "assign it before this line, e.g. '" + n + " = 0;'");
+      Diagnostic d = diagnostic(
+          codes::UndeclaredVariable, e->range,
+          "undeclared variable '" + n + "'" + (guess ? "; did you mean '" + *guess + "'?" : ""),
+          guess ? "use '" + *guess + "', or assign '" + n + "' before this line"
+                : "assign it before this line, e.g. '" + n + " = 0;'");
       if (guess) {
-        model_.diagnostics.back().fixes.push_back({"Change to '" + *guess + "'", e->range, *guess});
+        d.fixes.push_back({"Change to '" + *guess + "'", e->range, *guess});
       }
+      keep(std::move(d));
     } else if (state.may) {
-      report(codes::MaybeUndefined, e->range,
-             "'" + n + "' may be undefined here: it is not assigned on every path to this line",
-             "assign '" + n + "' before the 'if' or loop that sets it, or in every branch");
+      Diagnostic d = diagnostic(
+          codes::MaybeUndefined, e->range,
+          "'" + n + "' may be undefined here: it is not assigned on every path to this line",
+          "assign '" + n + "' before the 'if' or loop that sets it, or in every branch");
       if (state.lastDefinition != kNone) {
-        model_.diagnostics.back().related.push_back(
+        d.related.push_back(
             {{state.lastDefinition, state.lastDefinition + static_cast<uint32_t>(n.size())},
              "'" + n + "' is assigned here"});
       }
+      keep(std::move(d));
     } else {
       report(codes::MaybeUndefined, e->range,
              "'" + n + "' is used before it is assigned",
@@ -900,11 +929,8 @@ Value Analyzer::binary(const Node* e, const Value& lhs, const Value& rhs) {
   }
 }
 
-void Analyzer::report(std::string_view code, TextRange range, std::string message, std::string hint,
-                      Severity severity) {
-  if (!reporting_) {
-    return;
-  }
+Diagnostic Analyzer::diagnostic(std::string_view code, TextRange range, std::string message,
+                                std::string hint, Severity severity) const {
   Diagnostic d;
   d.phase = Phase::Semantic;
   d.severity = severity;
@@ -912,7 +938,30 @@ void Analyzer::report(std::string_view code, TextRange range, std::string messag
   d.range = range;
   d.message = std::move(message);
   d.hint = std::move(hint);
-  model_.diagnostics.push_back(std::move(d));
+  return d;
+}
+
+void Analyzer::keep(Diagnostic d) {
+  if (reporting_) {
+    kept_.add(std::move(d));
+  }
+}
+
+void Analyzer::report(std::string_view code, TextRange range, std::string message, std::string hint,
+                      Severity severity) {
+  if (reporting_) {
+    keep(diagnostic(code, range, std::move(message), std::move(hint), severity));
+  }
+}
+
+const std::vector<std::string>& Analyzer::assignedNames() {
+  // Copying and sorting the set per undeclared use made a million of them quadratic.
+  if (!assignedNamesBuilt_) {
+    assignedNamesBuilt_ = true;
+    assignedNames_.assign(assignedAnywhere_.begin(), assignedAnywhere_.end());
+    std::sort(assignedNames_.begin(), assignedNames_.end());
+  }
+  return assignedNames_;
 }
 
 SemanticModel Analyzer::run(const Node* program) {
@@ -936,6 +985,7 @@ SemanticModel Analyzer::run(const Node* program) {
       work.push_back(n->children[i]);
     }
   }
+  checkNesting(program, kept_);
   block(program, 0);
   if (warnings_) {
     for (size_t v = 0; v < model_.variables.size(); ++v) {
@@ -949,7 +999,7 @@ SemanticModel Analyzer::run(const Node* program) {
         d.message = "'" + std::string(info.name) + "' is assigned but never used";
         d.hint = "remove the assignment, or use the variable";
         d.unnecessary = true;
-        model_.diagnostics.push_back(std::move(d));
+        keep(std::move(d));
       }
       if (cleanlyDefined_[v]) {
         std::string lower(info.name);
@@ -972,11 +1022,13 @@ SemanticModel Analyzer::run(const Node* program) {
           d.message = "the variable '" + std::string(info.name) + "' looks like the command '" +
                       like->name + "', but assigning it does not run the command";
           d.hint = "to run the command write '" + like->example + "'; otherwise rename the variable";
-          model_.diagnostics.push_back(std::move(d));
+          keep(std::move(d));
         }
       }
     }
   }
+  model_.diagnostics = kept_.take();
+  model_.omitted = kept_.omitted();
   return std::move(model_);
 }
 

@@ -19,7 +19,12 @@
 // - Unreachable statements get one M102 per run of them and are not analysed further.
 // - M104 warns about a variable whose name differs from a command's only in case or is one of
 //   its aliases (`Goto = 1;`, `pick_up = "cup";`): an LLM that writes it meant the command.
-// - Blocks nested deeper than kMaxNesting are reported once (M009) and not analysed.
+// - Nesting past what CPython compiles is an error (M009, M010: sema/nesting.h), so check and
+//   compile agree. Blocks deeper than kMaxBlockDepth are not analysed.
+// - The did-you-mean of M001 compares at most kMaxSpellingComparisons names in all.
+// - At most kMaxSemanticDiagnostics are kept, chosen as a DiagnosticCap chooses (errors first,
+//   then the earliest), so what Compilation's smaller cap shows is the same as with no limit
+//   here; the rest are counted in SemanticModel::omitted.
 
 #include <string_view>
 #include <unordered_map>
@@ -41,13 +46,22 @@ struct VariableInfo {
 };
 
 struct SemanticModel {
-  std::vector<Diagnostic> diagnostics;
+  std::vector<Diagnostic> diagnostics; // at most kMaxSemanticDiagnostics, sorted by position
+  /// Diagnostics past kMaxSemanticDiagnostics: counted, not kept, so a file of a million
+  /// mistakes costs bounded memory. Compilation adds them to what it reports as omitted.
+  DiagnosticCounts omitted;
   std::vector<VariableInfo> variables; // in order of first appearance
   /// What the analysis knew at each Name node (a use or a definition).
   std::unordered_map<const Node*, Type> nameTypes;
 };
 
-inline constexpr size_t kMaxNesting = 100;
+/// Most diagnostics one analysis keeps (as the parser keeps kMaxSyntaxDiagnostics).
+inline constexpr size_t kMaxSemanticDiagnostics = 10000;
+/// Most name comparisons the did-you-mean search for undeclared variables makes in one
+/// analysis; past it, M001 comes without a suggestion. A real program (a hundred names, a
+/// hundred misspellings) never gets near; a file of a million names and a million misspellings
+/// would otherwise take days.
+inline constexpr size_t kMaxSpellingComparisons = size_t{1} << 22;
 
 SemanticModel analyse(const SourceText& source, const Node* program, const CommandTable& commands,
                       bool warnings = true);

@@ -224,12 +224,14 @@ def refused(name, comment, lines, stderr):
 
 
 def refused_programs():
-    refused("refused_loops", "# 21 nested loops: valid RCL, but CPython cannot compile it.",
+    # Past CPython's limits the analysis reports the program (sema/nesting.h), so rclc compile
+    # refuses it with the same error rclc check gives, before the emitter's own refusal.
+    refused("refused_loops", "# 21 nested loops: CPython cannot compile it (M010).",
             nested(lambda d: [f"for x{k} in [1]:" for k in range(d)], 21, "say x0;"),
-            "loops nested deeper than 20")
-    refused("refused_blocks", "# 97 nested blocks: valid RCL, deeper than CPython's indentation.",
+            "error[M010]")
+    refused("refused_blocks", "# 97 nested blocks: deeper than CPython's indentation (M009).",
             nested(lambda d: ["if True:"] * d, 97, "say 1;"),
-            "blocks nested deeper than 96")
+            "error[M009]")
 
 
 if __name__ == "__main__":

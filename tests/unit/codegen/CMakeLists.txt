@@ -24,7 +24,7 @@ foreach(file ${RCL_CODEGEN_CORPUS_FILES})
 endforeach()
 
 foreach(case refuses_errors warnings_do_not_block output_file missing_file unwritable_output
-             stdin usage)
+             stdin usage nesting_limits)
   add_test(NAME codegen_cli/${case}
            COMMAND ${RCL_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.py $<TARGET_FILE:rclc>
                    ${case})

@@ -129,6 +129,36 @@ def usage(rclc, tmp):
     expect(r.returncode == 0 and "-o" in r.stdout, "--help", r)
 
 
+def nested(header, depth):
+    """`depth` nested blocks opened by `header` (given the level), around `say 1;`."""
+    lines = ["k = True;"] + ["  " * i + header(i) for i in range(depth)]
+    return "\n".join(lines + ["  " * depth + "say 1;", ""])
+
+
+def nesting_limits(rclc, tmp):
+    """check and compile agree on Python's nesting limits: at the limit both pass (and CPython
+    compiles the module), one level deeper both fail with the same code."""
+    loop = lambda i: f"for x{i} in [1]:" if i % 2 == 0 else "while k:"
+    cases = [("loops", lambda d: nested(loop, d), 20, "M010"),
+             ("blocks", lambda d: nested(lambda i: "if k:", d), 96, "M009")]
+    for what, program, limit, code in cases:
+        at_limit = write(tmp, f"{what}_{limit}.rcl", program(limit))
+        r = subprocess.run([rclc, "check", "--color", "never", at_limit], capture_output=True,
+                           text=True, timeout=60)
+        expect(r.returncode == 0 and "error" not in r.stdout, f"{limit} {what} pass check", r)
+        r = run(rclc, at_limit)
+        expect(r.returncode == 0, f"{limit} {what} compile", r)
+        compile(r.stdout, f"{what}.py", "exec")  # CPython's own limits, not only its grammar
+        deeper = write(tmp, f"{what}_{limit + 1}.rcl", program(limit + 1))
+        r = subprocess.run([rclc, "check", "--color", "never", deeper], capture_output=True,
+                           text=True, timeout=60)
+        expect(r.returncode == 1 and r.stdout.count(f"error[{code}]") == 1,
+               f"{limit + 1} {what} fail check with one {code}", r)
+        r = run(rclc, deeper)
+        expect(r.returncode == 1 and r.stdout == "" and r.stderr.count(f"error[{code}]") == 1,
+               f"{limit + 1} {what} fail compile with the same {code}", r)
+
+
 def main():
     rclc, case = sys.argv[1], sys.argv[2]
     with tempfile.TemporaryDirectory() as tmp:

@@ -152,6 +152,20 @@ TEST(HostilePipeline, TenThousandNestedBlocks) {
   expectBounded(o, 512, 60); // measured: 63 MiB, 5 s
 }
 
+TEST(HostilePipeline, TenThousandNestedLoops) {
+  // As deep as TenThousandNestedBlocks, in loops: one M010 at the 21st loop (Python's limit of
+  // nested loops) and one M009 at the 97th block, not one per level; nothing recurses.
+  std::string text = "x = True;\n";
+  for (int depth = 0; depth < 10000; ++depth) {
+    text += std::string(static_cast<size_t>(depth), ' ') + "while x:\n";
+  }
+  text += std::string(10000, ' ') + "say 1;\n";
+  const Outcome o = runIsolated([&] { return pipelineSummary(text, false); });
+  EXPECT_EQ(o.output, "codes: M010 M009\nomitted errors: 0\ncfg nodes > 1: yes\ncodegen: loops "
+                      "nested deeper than 20 levels cannot be compiled to Python\n");
+  expectBounded(o, 256, 60); // measured: 111 MiB (50 of them the text), 0.5 s
+}
+
 TEST(HostilePipeline, AMillionSyntaxErrors) {
   // One syntax error per line. The parser keeps kMaxSyntaxDiagnostics and counts the rest,
   // Compilation keeps DiagnosticCap::kDefaultLimit and counts the rest: the million is reported
@@ -170,8 +184,77 @@ TEST(HostilePipeline, AMillionSyntaxErrors) {
   EXPECT_EQ(o.output, "1000 kept, 999000 errors omitted, first S004 at 4");
   // measured under ASan (load 30): 1057 MiB, 120 s; before the cap, a plain rclc check took
   // 850 MB, some 700 of them the million kept diagnostics. What is left grows with the file
-  // (tokens, tree, CFG), not with the number of errors.
-  expectBounded(o, 640, 120); // a plain build measured 528 MiB: ~58 bytes per source byte
+  // (tokens, tree, CFG), not with the number of errors. A plain build measured 405 MiB (528 MiB
+  // while the analysis kept an undo entry per top-level assignment).
+  expectBounded(o, 640, 120);
+}
+
+TEST(HostilePipeline, AMillionSemanticErrors) {
+  // One type error per line. The analyser keeps kMaxSemanticDiagnostics and counts the rest,
+  // Compilation keeps DiagnosticCap::kDefaultLimit of those and counts the rest: the million is
+  // reported exactly. Before the analyser's cap, rclc check on this file peaked at 511 MiB.
+  const auto lines = [](const std::string& line) {
+    std::string text;
+    text.reserve(line.size() * 1000000);
+    for (int i = 0; i < 1000000; ++i) {
+      text += line;
+    }
+    return text;
+  };
+  const std::string text = lines("forward \"a\";\n");
+  const Outcome o = runIsolated([&] {
+    const Compilation c(SourceText("hostile.rcl", text));
+    const SemanticModel& s = c.semantics();
+    return "analysis: " + std::to_string(s.diagnostics.size()) + " kept, " +
+           std::to_string(s.omitted.errors) +
+           " errors omitted; shown: " + std::to_string(c.diagnostics().size()) + " kept, " +
+           std::to_string(c.omitted().errors) + " errors omitted, first " +
+           c.diagnostics().front().code + " at " +
+           std::to_string(c.diagnostics().front().range.begin);
+  });
+  EXPECT_EQ(o.output, "analysis: 10000 kept, 990000 errors omitted; shown: 1000 kept, 999000 "
+                      "errors omitted, first M003 at 8");
+  expectBounded(o, 512, 60); // measured: 287 MiB, 2.5 s (rclc check: 274 MiB)
+  // What is left grows with the file (tokens, tree, CFG), not with the errors: the same lines
+  // with a valid distance cost nearly as much.
+  const std::string clean = lines("forward 1.5;\n");
+  const Outcome floor = runIsolated([&] {
+    const Compilation c(SourceText("clean.rcl", clean));
+    return std::to_string(c.diagnostics().size());
+  });
+  EXPECT_EQ(floor.output, "0");
+  EXPECT_LT(o.peakMiB(), 1.25 * floor.peakMiB()) << "the errors cost more than a quarter of the "
+                                                    "program's own memory";
+  std::printf("  without the errors: peak %.1f MiB\n", floor.peakMiB());
+}
+
+TEST(HostilePipeline, AHundredThousandNamesAndAsManyMisspellings) {
+  // Every use is undeclared and one edit away from an assigned name. The did-you-mean search
+  // copied and sorted every name per use (20 000 of each took 139 s), and comparing every name
+  // per use would be 10^10 comparisons here: it stops suggesting after kMaxSpellingComparisons.
+  // A name a suggestion pointed to counts as read, so the others get an unused-variable warning.
+  constexpr size_t kNames = 100000;
+  std::string text;
+  char line[32];
+  for (size_t i = 0; i < kNames; ++i) {
+    std::snprintf(line, sizeof line, "a_%06zu = 1;\n", i);
+    text += line;
+  }
+  for (size_t i = 0; i < kNames; ++i) {
+    std::snprintf(line, sizeof line, "say b_%06zu;\n", i);
+    text += line;
+  }
+  const Outcome o = runIsolated([&] {
+    const Compilation c(SourceText("hostile.rcl", text));
+    return std::to_string(c.diagnostics().size()) + " kept, " + std::to_string(c.omitted().errors) +
+           " errors and " + std::to_string(c.omitted().warnings) + " warnings omitted; " +
+           c.diagnostics().front().message;
+  });
+  const size_t suggested = kMaxSpellingComparisons / kNames;
+  EXPECT_EQ(o.output, "1000 kept, 99000 errors and " + std::to_string(kNames - suggested) +
+                          " warnings omitted; undeclared variable 'b_000000'; did you mean "
+                          "'a_000000'?");
+  expectBounded(o, 320, 60); // measured: 156 MiB, 3.2 s
 }
 
 TEST(HostilePipeline, InvalidUtf8AndNulBytes) {
@@ -217,6 +300,40 @@ TEST(HostileCli, HundredMegabyteFileThroughRclcCheck) {
   // 2 cores; about 4 s unloaded (the full-check floor is 20 MB/s, docs/performance.md).
   // Branchier code costs more: an if and a while every 140 bytes took 33 bytes per byte.
   expectBounded(o, 1200 * static_cast<double>(size) / (100 * kMiB), 150);
+}
+
+TEST(HostileCli, AMillionUndeclaredVariablesThroughRclcCheck) {
+  // Issue 8's case: `x = undefined_name_N;` a million times, each an M001 on a new name. The
+  // LLM feedback lists 20 and counts every one of the rest.
+  TempDir dir;
+  {
+    std::ofstream bad(dir.file("undeclared.rcl"), std::ios::binary);
+    std::ofstream clean(dir.file("clean.rcl"), std::ios::binary);
+    clean << "x = 1;\n";
+    for (int i = 0; i < 1000000; ++i) {
+      bad << "x = undefined_name_" << i << ";\n";
+      clean << "_undefined_name_" << i << " = x;\n"; // the same names, assigned: no error
+    }
+  }
+  const Outcome o = runCommand({RCL_RCLC, "check", "--format", "llm", dir.file("undeclared.rcl")});
+  EXPECT_TRUE(o.exited && o.exitCode == 1) << o.status();
+  EXPECT_EQ(o.output.rfind("Your RCL program has 1000000 errors.\n\nError 1 (semantic error) at "
+                           "line 1: undeclared variable 'undefined_name_0'.",
+                           0),
+            0U)
+      << o.output.substr(0, 200);
+  EXPECT_NE(o.output.find("\n...and 999980 more errors.\n"), std::string::npos);
+  // measured: 776 MiB, 11 s; before the analyser's cap 1266 MiB. Most of it is the analysis's
+  // state per name (a million names), which the clean file below has too: the comparison with
+  // it, not this bound, is what says the errors themselves cost little.
+  EXPECT_LT(o.peakMiB(), 1536 * sanitizerFactor()) << "peak RSS";
+  EXPECT_LT(o.seconds, 150 * sanitizerFactor()) << "wall time";
+  std::printf("  peak %.1f MiB, %.2f s\n", o.peakMiB(), o.seconds);
+  const Outcome floor = runCommand({RCL_RCLC, "check", dir.file("clean.rcl")});
+  EXPECT_TRUE(floor.exited && floor.exitCode == 0 && floor.output.empty()) << floor.output;
+  EXPECT_LT(o.peakMiB(), 1.25 * floor.peakMiB()) << "the errors cost more than a quarter of the "
+                                                    "program's own memory";
+  std::printf("  without the errors: peak %.1f MiB\n", floor.peakMiB());
 }
 
 } // namespace

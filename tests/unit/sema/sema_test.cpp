@@ -114,6 +114,19 @@ TEST(Semantics, ConstantPropagationCatchesRanges) {
   EXPECT_EQ(literal.first().fixes[0].newText, "0.8");
 }
 
+TEST(Semantics, RangeErrorInALoopBodyGetsItsOwnFix) {
+  // Regression: the loop's quiet first pass attached the clamp fix to whatever diagnostic came
+  // last, and with none yet wrote past an empty list (rclc check crashed on this program).
+  Checked alone("x = True;\nwhile x:\n    set_grip 2;\n");
+  ASSERT_EQ(alone.codes(), Codes{"3:M004"});
+  ASSERT_EQ(alone.first().fixes.size(), 1U);
+  EXPECT_EQ(alone.first().fixes[0].newText, "0.8");
+  Checked after("forward -1;\nx = True;\nwhile x:\n    set_grip 2;\n");
+  ASSERT_EQ(after.codes(), (Codes{"1:M004", "4:M004"}));
+  EXPECT_TRUE(after.first().fixes.empty()); // -1 crosses an exclusive bound: nothing to clamp to
+  ASSERT_EQ(after.c.diagnostics()[1].fixes.size(), 1U);
+}
+
 TEST(Semantics, PoseArguments) {
   EXPECT_EQ(Checked("slam;\np = get_position(\"cup\");\ngoto p;\nset_end p;\n").codes(), Codes{});
   EXPECT_EQ(Checked("slam;\ngoto (1, 2);\n").codes(), Codes{"2:M003"});
