@@ -36,12 +36,32 @@ class Evaluator {
 public:
   explicit Evaluator(const EvaluationContext& context) : context_(context) {}
 
-  // Expressions are evaluated with an explicit depth guard: the semantic analysis already
-  // refuses nesting past kMaxNesting, so recursion here stays shallow.
+  // Expressions are evaluated recursively, with a depth guard: a program that checks clean
+  // may still nest an expression 100 000 deep (`not not ... True`), and the verifier runs
+  // inside the language server too, where a stack overflow would take the editor's server
+  // down. Past kMaxEvaluationDepth the evaluation fails with a message instead (R012).
   Evaluation eval(const Node* node) {
     if (node == nullptr || node->hasError()) {
       return unknown(node, "the expression holds an error");
     }
+    if (depth_ >= kMaxEvaluationDepth) {
+      Evaluation e =
+          fail(node, "the expression is nested more than " + std::to_string(kMaxEvaluationDepth) +
+                         " levels deep, more than the verifier evaluates");
+      e.error->hint = "split it into several assignments, each nesting less deeply";
+      return e;
+    }
+    ++depth_;
+    Evaluation result = dispatch(node);
+    --depth_;
+    return result;
+  }
+
+private:
+  static constexpr int kMaxEvaluationDepth = 2000;
+  int depth_ = 0;
+
+  Evaluation dispatch(const Node* node) {
     switch (node->kind) {
     case NodeKind::Number:
       return known(RuntimeValue::number(node->number));
@@ -67,7 +87,6 @@ public:
     }
   }
 
-private:
   static Evaluation known(RuntimeValue value) {
     Evaluation e;
     e.value = std::move(value);
@@ -83,7 +102,7 @@ private:
   }
   static Evaluation fail(const Node* node, std::string message) {
     Evaluation e;
-    e.error = EvaluationError{node->range, std::move(message)};
+    e.error = EvaluationError{node->range, std::move(message), {}};
     return e;
   }
 

@@ -40,6 +40,7 @@ struct EvaluationContext {
 struct EvaluationError {
   TextRange range;
   std::string message;
+  std::string hint; // empty: the usual R012 hint (check the value before using it)
 };
 
 struct Evaluation {

@@ -40,7 +40,8 @@ Diagnostic runtimeError(std::string_view code, TextRange range, std::string mess
 Diagnostic evaluationErrorDiagnostic(const SourceText& source, const EvaluationError& error,
                                      const RuntimeData& data) {
   return runtimeError(codes::EvaluationError, error.range, error.message, data,
-                      "check the value before using it, e.g. with 'if' or 'in'");
+                      error.hint.empty() ? "check the value before using it, e.g. with 'if' or 'in'"
+                                         : error.hint);
 }
 
 Diagnostic suspensionNote(const SourceText& source, const Suspension& suspension) {

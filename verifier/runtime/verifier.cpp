@@ -164,7 +164,8 @@ VerificationResult RuntimeVerifier::walk(RuntimeData data) {
               source,
               EvaluationError{statement->child(1)->range,
                               "'for' needs a list to go through, but the value is " +
-                                  list.value.describe()},
+                                  list.value.describe(),
+                              {}},
               d));
           stop(VerificationStatus::Error);
           return result;

@@ -124,6 +124,23 @@ TEST(Algorithm1, EvaluationErrorStopsWithR012) {
   EXPECT_NE(d.message.find("out of range"), std::string::npos) << d.message;
 }
 
+// A program that checks clean may nest an expression 100 000 deep; evaluating it must end in
+// R012, not in a stack overflow (the verifier also runs inside the language server).
+TEST(Algorithm1, HundredThousandNestedNotsStopWithR012) {
+  const World world = roomWorld();
+  std::string text = "x = ";
+  for (int i = 0; i < 100000; ++i) {
+    text += "not ";
+  }
+  text += "True;\nif x:\n    forward 1;\n";
+  auto c = compile(text);
+  const VerificationResult r = verifyProgram(*c, world);
+  EXPECT_EQ(r.status, VerificationStatus::Error);
+  const Diagnostic d = onlyError(r);
+  EXPECT_EQ(d.code, codes::EvaluationError);
+  EXPECT_NE(d.message.find("nested more than 2000 levels"), std::string::npos) << d.message;
+}
+
 TEST(Algorithm1, EndlessLoopStopsAtTheStepLimit) {
   const World world = roomWorld();
   auto c = compile("while True:\n    turnleft 90;\n");
