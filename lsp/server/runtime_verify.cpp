@@ -60,9 +60,7 @@ CommandOutput runtimeVerify(const CommandContext& context) {
       world, unit.source(), result,
       unit.source().path() + ": " + std::string(verifier::toString(result.status)));
   json["svg"] = verifier::renderVerificationSvg(world, world.map, picture);
-  CommandOutput output{json.dump(), true};
-  output.runtimeDiagnostics = result.diagnostics;
-  return output;
+  return CommandOutput{json.dump(), true, result.diagnostics};
 #endif
 }
 
