@@ -58,7 +58,9 @@ public:
   }
 
 private:
-  static constexpr int kMaxEvaluationDepth = 2000;
+  // 256 levels: no real program nests an expression nearly that deep, and each level's frames
+  // (several Evaluation values) are large enough under ASan that 2000 overflowed 8 MB.
+  static constexpr int kMaxEvaluationDepth = 256;
   int depth_ = 0;
 
   Evaluation dispatch(const Node* node) {

@@ -7,16 +7,14 @@
 // Bounds are for a plain RelWithDebInfo build on the project's machine (2 shared cores); under
 // a sanitizer they are multiplied by sanitizerFactor(). Each bound is about twice what was
 // measured, stated beside it.
-#include "isolated.h"
-
 #include "codegen/python_emitter.h"
+#include "isolated.h"
 #include "parser/parser.h"
 #include "pipeline/compilation.h"
 
-#include <gtest/gtest.h>
-
 #include <cstdio>
 #include <fstream>
+#include <gtest/gtest.h>
 #include <iterator>
 #include <sstream>
 #include <string>
@@ -39,18 +37,17 @@ std::string codesOf(const Compilation& c) {
 std::string pythonVerdict(const std::string& module, bool execute) {
   TempDir dir;
   std::ofstream(dir.file("m.py"), std::ios::binary) << module;
-  std::ofstream(dir.file("check.py"))
-      << "import ast, sys\n"
-         "src = open(sys.argv[1]).read()\n"
-         "ast.parse(src)\n"
-         "code = compile(src, 'm.py', 'exec')\n"
-         "if len(sys.argv) > 2:\n"
-         "    class Robot:\n"
-         "        def __getattr__(self, name):\n"
-         "            return lambda *a: print(name, *a)\n"
-         "    env = {}\n"
-         "    exec(code, env)\n"
-         "    env['run'](Robot())\n";
+  std::ofstream(dir.file("check.py")) << "import ast, sys\n"
+                                         "src = open(sys.argv[1]).read()\n"
+                                         "ast.parse(src)\n"
+                                         "code = compile(src, 'm.py', 'exec')\n"
+                                         "if len(sys.argv) > 2:\n"
+                                         "    class Robot:\n"
+                                         "        def __getattr__(self, name):\n"
+                                         "            return lambda *a: print(name, *a)\n"
+                                         "    env = {}\n"
+                                         "    exec(code, env)\n"
+                                         "    env['run'](Robot())\n";
   const std::string command = "/usr/bin/python3 " + dir.file("check.py") + " " + dir.file("m.py") +
                               (execute ? " run" : "") + " > " + dir.file("out") + " 2>&1";
   const int status = std::system(command.c_str());
@@ -91,7 +88,8 @@ TEST(HostilePipeline, OneMegabyteLine) {
   }
   const Outcome o = runIsolated([&] { return pipelineSummary(line + ";\nsay x;\n", true, true); });
   EXPECT_EQ(o.output, "codes: \nomitted errors: 0\ncfg nodes > 1: yes\ncodegen: ok\npython: ok\n"
-                      "say " + std::to_string((line.size() - 5) / 4 + 1) + ".0\n");
+                      "say " +
+                          std::to_string((line.size() - 5) / 4 + 1) + ".0\n");
   expectBounded(o, 256, 60); // measured: 122 MiB, 12 s with a load of 15 on 2 cores
 }
 
@@ -106,16 +104,18 @@ TEST(HostilePipeline, HundredThousandNestedParentheses) {
 
 TEST(HostilePipeline, HundredThousandNestedListsNotsAndMinuses) {
   const Outcome o = runIsolated([&] {
-    return pipelineSummary("x = " + std::string(100000, '[') + "1" + std::string(100000, ']') +
-                               ";\ny = " + std::string(100000, '-') + "1;\nz = " +
-                               [] {
-                                 std::string s;
-                                 for (int i = 0; i < 100001; ++i) {
-                                   s += "not ";
-                                 }
-                                 return s;
-                               }() + "True;\nsay x;\nsay y;\nsay z;\n",
-                           true);
+    return pipelineSummary(
+        "x = " + std::string(100000, '[') + "1" + std::string(100000, ']') +
+            ";\ny = " + std::string(100000, '-') + "1;\nz = " +
+            [] {
+              std::string s;
+              for (int i = 0; i < 100001; ++i) {
+                s += "not ";
+              }
+              return s;
+            }() +
+            "True;\nsay x;\nsay y;\nsay z;\n",
+        true);
   });
   EXPECT_EQ(o.output, "codes: \nomitted errors: 0\ncfg nodes > 1: yes\ncodegen: ok\npython: ok\n");
   expectBounded(o, 256, 60); // measured: 60 MiB, 9 s
@@ -133,7 +133,8 @@ TEST(HostilePipeline, HundredThousandElifArms) {
   text += "else:\n    say x;\n";
   const Outcome o = runIsolated([&] { return pipelineSummary(text, true, true); });
   EXPECT_EQ(o.output, "codes: \nomitted errors: 0\ncfg nodes > 1: yes\ncodegen: ok\npython: "
-                      "ok\nsay " + std::to_string(arms - 3456) + ".0\n");
+                      "ok\nsay " +
+                          std::to_string(arms - 3456) + ".0\n");
   expectBounded(o, 512, 120); // measured: 137 MiB, 11 s (rclc compile, plain build, load 15)
 }
 
@@ -177,9 +178,9 @@ TEST(HostilePipeline, AMillionSyntaxErrors) {
   }
   const Outcome o = runIsolated([&] {
     const Compilation c(SourceText("hostile.rcl", text));
-    return std::to_string(c.diagnostics().size()) + " kept, " +
-           std::to_string(c.omitted().errors) + " errors omitted, first " +
-           c.diagnostics().front().code + " at " + std::to_string(c.diagnostics().front().range.begin);
+    return std::to_string(c.diagnostics().size()) + " kept, " + std::to_string(c.omitted().errors) +
+           " errors omitted, first " + c.diagnostics().front().code + " at " +
+           std::to_string(c.diagnostics().front().range.begin);
   });
   EXPECT_EQ(o.output, "1000 kept, 999000 errors omitted, first S004 at 4");
   // measured under ASan (load 30): 1057 MiB, 120 s; before the cap, a plain rclc check took
@@ -223,8 +224,10 @@ TEST(HostilePipeline, AMillionSemanticErrors) {
     return std::to_string(c.diagnostics().size());
   });
   EXPECT_EQ(floor.output, "0");
-  EXPECT_LT(o.peakMiB(), 1.25 * floor.peakMiB()) << "the errors cost more than a quarter of the "
-                                                    "program's own memory";
+  // Under ASan the quarantine keeps freed blocks, so the ratio measured 1.254 there.
+  const double ratio = sanitizerFactor() > 1 ? 1.5 : 1.25;
+  EXPECT_LT(o.peakMiB(), ratio * floor.peakMiB()) << "the errors cost more than a quarter of the "
+                                                     "program's own memory";
   std::printf("  without the errors: peak %.1f MiB\n", floor.peakMiB());
 }
 
@@ -331,8 +334,10 @@ TEST(HostileCli, AMillionUndeclaredVariablesThroughRclcCheck) {
   std::printf("  peak %.1f MiB, %.2f s\n", o.peakMiB(), o.seconds);
   const Outcome floor = runCommand({RCL_RCLC, "check", dir.file("clean.rcl")});
   EXPECT_TRUE(floor.exited && floor.exitCode == 0 && floor.output.empty()) << floor.output;
-  EXPECT_LT(o.peakMiB(), 1.25 * floor.peakMiB()) << "the errors cost more than a quarter of the "
-                                                    "program's own memory";
+  // Under ASan the quarantine keeps freed blocks, so the ratio measured 1.254 there.
+  const double ratio = sanitizerFactor() > 1 ? 1.5 : 1.25;
+  EXPECT_LT(o.peakMiB(), ratio * floor.peakMiB()) << "the errors cost more than a quarter of the "
+                                                     "program's own memory";
   std::printf("  without the errors: peak %.1f MiB\n", floor.peakMiB());
 }
 

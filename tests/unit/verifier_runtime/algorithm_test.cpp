@@ -138,7 +138,7 @@ TEST(Algorithm1, HundredThousandNestedNotsStopWithR012) {
   EXPECT_EQ(r.status, VerificationStatus::Error);
   const Diagnostic d = onlyError(r);
   EXPECT_EQ(d.code, codes::EvaluationError);
-  EXPECT_NE(d.message.find("nested more than 2000 levels"), std::string::npos) << d.message;
+  EXPECT_NE(d.message.find("nested more than 256 levels"), std::string::npos) << d.message;
 }
 
 TEST(Algorithm1, EndlessLoopStopsAtTheStepLimit) {
