@@ -10,11 +10,12 @@ target_link_libraries(rcl-bench-frontend PRIVATE rcl_compiler rcl_program_genera
 # ninja rcl-lexer-bench; see tests/bench/lexer/README.md).
 add_subdirectory(lexer)
 
-# Base motion: sweeps and goto on large maps (verifier/motion; tests/bench/motion/README.md).
+# Base motion: sweeps, and goto on 500, 2000 and 4000 square maps (tests/bench/motion/README.md).
 if(RCL_BUILD_VERIFIER AND TARGET rcl_motion)
   add_subdirectory(motion)
 endif()
-# A whole verification pass of 200 instructions on a 2000 x 2000 map (rcl-bench-verify).
+# A whole verification pass of 200 instructions on 500, 2000 and 4000 square maps
+# (rcl-bench-verify).
 if(RCL_BUILD_VERIFIER AND TARGET rcl_runtime)
   add_subdirectory(verifier)
 endif()

@@ -2,12 +2,17 @@
 // documents. Not a Google Benchmark: the time measured is a round trip through a child
 // process (write a didChange, wait for the publishDiagnostics of that version).
 //
-//   rcl-lsp-keystroke-bench PATH/TO/rcl-lsp [keystrokes]
+//   rcl-lsp-keystroke-bench PATH/TO/rcl-lsp [keystrokes] [--case=1000|10000|100000|open10] [--json]
 //
 // For documents of 1k, 10k and 100k lines (tests/support/programs: valid, realistic programs)
 // it types `keystrokes` characters in the middle of the document, alternately inserting a space
-// at the end of a line and deleting it, each one its own didChange, and prints p50 / p99 / max.
-// Then it opens ten 10k-line documents and prints the server's resident memory (VmRSS).
+// at the end of a line and deleting it, each one its own didChange, and prints p50 / p99 / max
+// and the server's peak resident memory for that document. Then it opens ten 10k-line documents
+// and prints the server's resident memory (VmRSS, and the peak VmHWM).
+//
+// --case runs one of those in a server of its own, so that its peak memory is not the leftover
+// of a bigger document before it (tests/bench/run_benchmarks.sh runs each case so); --json
+// prints one JSON object a line instead of the text.
 #include "programs/program_generator.h"
 
 #include <algorithm>
@@ -18,6 +23,7 @@
 #include <iostream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <signal.h>
 #include <sstream>
 #include <stdexcept>
@@ -156,9 +162,41 @@ double cpuMillis(pid_t pid) {
   return (utime + stime) * 1000.0 / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
-void typeInto(Server& server, size_t lines, int keystrokes) {
+long statusKilobytes(pid_t pid, const char* field) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  const std::string prefix = std::string(field) + ":";
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind(prefix, 0) == 0) {
+      return std::stol(line.substr(prefix.size()));
+    }
+  }
+  return -1;
+}
+
+long residentKilobytes(pid_t pid) {
+  return statusKilobytes(pid, "VmRSS");
+}
+long peakKilobytes(pid_t pid) {
+  return statusKilobytes(pid, "VmHWM");
+}
+
+/// Sets the server's peak resident memory (VmHWM) back to its current resident memory, so that
+/// the peak read after a case is that case's. Without it (a kernel that refuses), the peak is
+/// the server's whole life so far.
+void resetPeak(pid_t pid) {
+  std::ofstream clear("/proc/" + std::to_string(pid) + "/clear_refs");
+  clear << "5";
+}
+
+double megabytes(long kilobytes) {
+  return static_cast<double>(kilobytes) / 1024;
+}
+
+void typeInto(Server& server, size_t lines, int keystrokes, bool asJson) {
   const std::string text = rcl::testing::generateProgram(lines);
   const std::string uri = "file:///bench/" + std::to_string(lines) + ".rcl";
+  resetPeak(server.pid());
   open(server, uri, text);
   // The middle line and its length (ASCII: bytes are UTF-16 units).
   size_t lineCount = static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
@@ -184,37 +222,89 @@ void typeInto(Server& server, size_t lines, int keystrokes) {
     millis.push_back(std::chrono::duration<double, std::milli>(Clock::now() - started).count());
   }
   const double cpuPerKeystroke = (cpuMillis(server.pid()) - cpuBefore) / keystrokes;
+  const long peak = peakKilobytes(server.pid());
+  const long resident = residentKilobytes(server.pid());
   server.send(notification("textDocument/didClose", {{"textDocument", {{"uri", uri}}}}));
+  const double p50 = percentile(millis, 0.5);
+  const double p99 = percentile(millis, 0.99);
+  const double max = *std::max_element(millis.begin(), millis.end());
+  if (asJson) {
+    std::printf("%s\n", json{{"case", "keystrokes"},
+                             {"lines", lineCount},
+                             {"bytes", text.size()},
+                             {"keystrokes", keystrokes},
+                             {"p50_ms", p50},
+                             {"p99_ms", p99},
+                             {"max_ms", max},
+                             {"server_cpu_ms_per_keystroke", cpuPerKeystroke},
+                             {"server_rss_kb", resident},
+                             {"server_peak_rss_kb", peak}}
+                            .dump()
+                            .c_str());
+    return;
+  }
   // Wall-clock latency depends on what else the machine runs; the server's CPU time per
   // keystroke does not.
   std::printf("%7zu lines (%8zu bytes): %4d keystrokes  p50 %7.2f ms  p99 %7.2f ms  max %7.2f ms"
-              "  server CPU %6.2f ms/keystroke\n",
-              lineCount, text.size(), keystrokes, percentile(millis, 0.5), percentile(millis, 0.99),
-              *std::max_element(millis.begin(), millis.end()), cpuPerKeystroke);
+              "  server CPU %6.2f ms/keystroke  peak RSS %6.1f MB\n",
+              lineCount, text.size(), keystrokes, p50, p99, max, cpuPerKeystroke, megabytes(peak));
 }
 
-long residentKilobytes(pid_t pid) {
-  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
-  std::string line;
-  while (std::getline(status, line)) {
-    if (line.rfind("VmRSS:", 0) == 0) {
-      return std::stol(line.substr(6));
-    }
+void openTen(Server& server, bool asJson) {
+  const long before = residentKilobytes(server.pid());
+  const std::string text = rcl::testing::generateProgram(10000);
+  resetPeak(server.pid());
+  for (int i = 0; i < 10; ++i) {
+    open(server, "file:///bench/open" + std::to_string(i) + ".rcl", text);
   }
-  return -1;
+  const long resident = residentKilobytes(server.pid());
+  const long peak = peakKilobytes(server.pid());
+  if (asJson) {
+    std::printf("%s\n", json{{"case", "open10"},
+                             {"documents", 10},
+                             {"lines", 10000},
+                             {"server_rss_before_kb", before},
+                             {"server_rss_kb", resident},
+                             {"server_peak_rss_kb", peak}}
+                            .dump()
+                            .c_str());
+    return;
+  }
+  std::printf("resident memory: %.1f MB before, %.1f MB with ten 10k-line documents open"
+              " (peak %.1f MB)\n",
+              megabytes(before), megabytes(resident), megabytes(peak));
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::cerr << "usage: rcl-lsp-keystroke-bench PATH/TO/rcl-lsp [keystrokes]\n";
+  const char* usage = "usage: rcl-lsp-keystroke-bench PATH/TO/rcl-lsp [keystrokes]"
+                      " [--case=1000|10000|100000|open10] [--json]\n";
+  std::vector<std::string> positional;
+  std::optional<std::string> only;
+  bool asJson = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--case=", 0) == 0) {
+      only = arg.substr(7);
+    } else if (arg == "--json") {
+      asJson = true;
+    } else if (arg.rfind("--", 0) == 0) {
+      std::cerr << usage;
+      return 2;
+    } else {
+      positional.push_back(arg);
+    }
+  }
+  if (positional.empty() || positional.size() > 2 ||
+      (only && *only != "1000" && *only != "10000" && *only != "100000" && *only != "open10")) {
+    std::cerr << usage;
     return 2;
   }
   signal(SIGPIPE, SIG_IGN);
-  const int keystrokes = argc > 2 ? std::stoi(argv[2]) : 200;
+  const int keystrokes = positional.size() > 1 ? std::stoi(positional[1]) : 200;
   try {
-    Server server(argv[1]);
+    Server server(positional[0].c_str());
     server.send(
         {{"jsonrpc", "2.0"},
          {"id", 1},
@@ -224,16 +314,14 @@ int main(int argc, char** argv) {
     server.waitForResponse(1);
     server.send(notification("initialized", json::object()));
     for (size_t lines : {1000, 10000, 100000}) {
-      typeInto(server, lines, lines >= 100000 ? std::max(20, keystrokes / 4) : keystrokes);
+      if (!only || *only == std::to_string(lines)) {
+        typeInto(server, lines, lines >= 100000 ? std::max(20, keystrokes / 4) : keystrokes,
+                 asJson);
+      }
     }
-    const long before = residentKilobytes(server.pid());
-    const std::string text = rcl::testing::generateProgram(10000);
-    for (int i = 0; i < 10; ++i) {
-      open(server, "file:///bench/open" + std::to_string(i) + ".rcl", text);
+    if (!only || *only == "open10") {
+      openTen(server, asJson);
     }
-    std::printf("resident memory: %.1f MB before, %.1f MB with ten 10k-line documents open\n",
-                static_cast<double>(before) / 1024,
-                static_cast<double>(residentKilobytes(server.pid())) / 1024);
     server.send({{"jsonrpc", "2.0"}, {"id", 2}, {"method", "shutdown"}});
     server.waitForResponse(2);
     server.send(notification("exit", json::object()));
