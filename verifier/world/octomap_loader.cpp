@@ -54,7 +54,9 @@ public:
         end = bytes_.size();
       }
       std::string_view text(bytes_.data() + position, end - position);
-      position = end + 1;
+      // A last line without '\n' leaves the cursor at the end, never past it: the tree
+      // reader below measures what is left as `size - position`.
+      position = end == bytes_.size() ? end : end + 1;
       ++line;
       if (!text.empty() && text.back() == '\r') {
         text.remove_suffix(1);
@@ -137,7 +139,7 @@ public:
     std::size_t position = offset;
     std::uint64_t nodes = 1; // the root
     const auto readNode = [&](int depth) {
-      if (bytes_.size() - position < 2) {
+      if (position > bytes_.size() || bytes_.size() - position < 2) {
         throw LoadError(file_, "",
                         "the tree data is truncated (it ends at byte " +
                             std::to_string(bytes_.size()) + ")");

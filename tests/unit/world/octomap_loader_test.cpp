@@ -80,6 +80,16 @@ TEST_F(OctomapLoader, RejectsCorruptTreeData) {
   const std::size_t size = wrongSize.find("size ");
   wrongSize.replace(size, wrongSize.find('\n', size) - size, "size 3");
   EXPECT_NE(errorFor(wrongSize).problem().find("the header says 3 nodes"), std::string::npos);
+  // A 'data' line that is the last line of the file, with no newline: nothing follows it.
+  // (Found by rcl-fuzz-octomap: the tree reader started one byte past the end.)
+  EXPECT_EQ(errorFor("# Octomap OcTree binary file\nid OcTree\nsize 39\nres 0.05\ndata")
+                .problem()
+                .rfind("the tree data is truncated", 0),
+            0u);
+  EXPECT_EQ(errorFor("# Octomap OcTree binary file\nid OcTree\nsize 39\nres 0.05\ndata\t\xfd\xc0")
+                .problem()
+                .rfind("the tree data is truncated", 0),
+            0u);
   // Random bytes after a valid header.
   std::string noise = bytes.substr(0, data);
   for (int i = 0; i < 5000; ++i) {
