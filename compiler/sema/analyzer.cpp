@@ -847,7 +847,8 @@ Value Analyzer::binary(const Node* e, const Value& lhs, const Value& rhs) {
     }
     if (a.kind == ValueType::String && b.kind == ValueType::String) {
       out.type = a;
-      if (lhs.string && rhs.string) {
+      if (lhs.string && rhs.string &&
+          lhs.string->size() + rhs.string->size() <= kMaxConstantStringBytes) {
         out.string = *lhs.string + *rhs.string;
       }
       return out;

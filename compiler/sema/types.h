@@ -60,6 +60,10 @@ struct Value {
   friend bool operator==(const Value&, const Value&) = default;
 };
 
+/// The longest string constant the analysis tracks. A longer concatenation is a string of
+/// unknown value: `s = s + s;` forty times would otherwise build 2^40 bytes in the editor.
+inline constexpr size_t kMaxConstantStringBytes = 4096;
+
 /// Join for constant propagation: equal constants stay, different ones become non-constant.
 Value join(const Value& a, const Value& b);
 

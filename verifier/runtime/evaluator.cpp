@@ -124,12 +124,32 @@ private:
     return known(it->second.value);
   }
 
+  /// The R012 for a value that would grow past kMaxRuntimeValueSize.
+  /// `size` counts as RuntimeValue::size does; a string's message gives its bytes.
+  static Evaluation tooLarge(const Node* node, Kind kind, size_t size) {
+    const std::string what =
+        kind == Kind::String
+            ? "this string would be " + std::to_string(size - 1) + " bytes long"
+            : "this " + std::string(kind == Kind::List ? "list" : "tuple") + " would hold " +
+                  std::to_string(size - 1) + " values, counting those nested in it";
+    Evaluation e = fail(node, what + ", more than the verifier evaluates (at most " +
+                                  std::to_string(kMaxRuntimeValueSize - 1) + ")");
+    e.error->hint = "keep strings and lists small: a value that doubles each time round a loop "
+                    "outgrows any robot's memory";
+    return e;
+  }
+
   Evaluation sequence(const Node* node) {
     std::vector<RuntimeValue> elements;
+    size_t size = 1;
     for (const Node* child : node->children) {
       Evaluation e = eval(child);
       if (!e.known()) {
         return e;
+      }
+      size += e.value.size();
+      if (size > kMaxRuntimeValueSize) {
+        return tooLarge(node, node->kind == NodeKind::Tuple ? Kind::Tuple : Kind::List, size);
       }
       elements.push_back(std::move(e.value));
     }
@@ -196,6 +216,10 @@ private:
       return known(RuntimeValue::boolean(node->op == Op::In ? found : !found));
     }
     case Op::Add:
+      if (((a.isString() && b.isString()) || (a.isSequence() && a.kind() == b.kind())) &&
+          a.size() + b.size() > kMaxRuntimeValueSize) {
+        return tooLarge(node, a.kind(), a.size() + b.size() - 1);
+      }
       if (a.isString() && b.isString()) {
         return known(RuntimeValue::string(a.asString() + b.asString()));
       }

@@ -4,6 +4,23 @@
 
 namespace rcl::verifier {
 
+namespace {
+
+size_t sequenceSize(const std::vector<RuntimeValue>& elements) {
+  size_t size = 1;
+  for (const RuntimeValue& e : elements) {
+    size += e.size();
+  }
+  return size;
+}
+
+// describe() keeps messages to one line: a string is cut after this many bytes, a sequence
+// after this many elements.
+constexpr size_t kDescribedStringBytes = 60;
+constexpr size_t kDescribedElements = 10;
+
+} // namespace
+
 RuntimeValue RuntimeValue::number(double value) {
   RuntimeValue v;
   v.kind_ = Kind::Number;
@@ -15,6 +32,7 @@ RuntimeValue RuntimeValue::string(std::string value) {
   RuntimeValue v;
   v.kind_ = Kind::String;
   v.string_ = std::move(value);
+  v.size_ = 1 + v.string_.size();
   return v;
 }
 
@@ -29,6 +47,7 @@ RuntimeValue RuntimeValue::tuple(std::vector<RuntimeValue> elements) {
   RuntimeValue v;
   v.kind_ = Kind::Tuple;
   v.elements_ = std::move(elements);
+  v.size_ = sequenceSize(v.elements_);
   return v;
 }
 
@@ -36,6 +55,7 @@ RuntimeValue RuntimeValue::list(std::vector<RuntimeValue> elements) {
   RuntimeValue v;
   v.kind_ = Kind::List;
   v.elements_ = std::move(elements);
+  v.size_ = sequenceSize(v.elements_);
   return v;
 }
 
@@ -98,11 +118,19 @@ std::string RuntimeValue::describe() const {
   case Kind::Bool:
     return number_ != 0 ? "True" : "False";
   case Kind::String:
+    if (string_.size() > kDescribedStringBytes) {
+      return "\"" + string_.substr(0, kDescribedStringBytes) + "...\" (" +
+             std::to_string(string_.size()) + " bytes)";
+    }
     return "\"" + string_ + "\"";
   case Kind::Tuple:
   case Kind::List: {
     std::string out = kind_ == Kind::Tuple ? "(" : "[";
     for (size_t i = 0; i < elements_.size(); ++i) {
+      if (i == kDescribedElements) {
+        out += ", ... (" + std::to_string(elements_.size()) + " elements)";
+        break;
+      }
       out += (i ? ", " : "") + elements_[i].describe();
     }
     return out + (kind_ == Kind::Tuple ? ")" : "]");

@@ -38,7 +38,13 @@ public:
   /// Python's ==, for known values (1 == True, as in Python).
   friend bool operator==(const RuntimeValue& a, const RuntimeValue& b);
 
-  /// As it reads in a message: 3, 0.5, "bottle", ["bottle", "cup"], (1, 2, 90).
+  /// How much the value holds: 1 for a number, bool or unknown, 1 + its bytes for a string,
+  /// 1 + its elements' sizes for a tuple or list. The evaluator refuses to build a value past
+  /// kMaxRuntimeValueSize, so `s = s + s;` forty times is an error, not 2^40 bytes.
+  size_t size() const { return size_; }
+
+  /// As it reads in a message: 3, 0.5, "bottle", ["bottle", "cup"], (1, 2, 90). Long strings and
+  /// sequences are shortened with "..." so a message stays one readable line.
   std::string describe() const;
 
 private:
@@ -46,6 +52,12 @@ private:
   double number_ = 0; // Number; Bool as 0/1
   std::string string_;
   std::vector<RuntimeValue> elements_;
+  size_t size_ = 1;
 };
+
+/// The largest value (by RuntimeValue::size) the evaluator builds: far more than any real
+/// program's strings and lists of objects, small enough that a few such values in variables
+/// stay within a few megabytes.
+inline constexpr size_t kMaxRuntimeValueSize = size_t{1} << 16;
 
 } // namespace rcl::verifier

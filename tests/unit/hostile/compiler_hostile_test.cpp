@@ -282,6 +282,19 @@ TEST(HostilePipeline, OneFollowedByTenThousandDigits) {
   expectBounded(o, 64, 10);
 }
 
+TEST(HostilePipeline, AStringThatDoublesSixtyTimes) {
+  // Constant propagation keeps a string only up to kMaxConstantStringBytes; past it the value is
+  // a string of unknown content, so 2^61 bytes are never built. `==` on it is no longer folded.
+  std::string text = "s = \"ab\";\n";
+  for (int i = 0; i < 60; ++i) {
+    text += "s = s + s;\n";
+  }
+  text += "if s == \"ab\":\n    say s;\n";
+  const Outcome o = runIsolated([&] { return pipelineSummary(text, true); });
+  EXPECT_EQ(o.output, "codes: \nomitted errors: 0\ncfg nodes > 1: yes\ncodegen: ok\npython: ok\n");
+  expectBounded(o, 64, 10); // measured: 20 MiB, 0.05 s; before the cap it never finished
+}
+
 TEST(HostileCli, HundredMegabyteFileThroughRclcCheck) {
   // examples/programs/fetch_bottle.rcl (an LLM-style program: comments, commands, one if)
   // repeated to 100 MB (20 MB under a sanitizer, whose point is memory errors, not this bound).

@@ -141,6 +141,32 @@ TEST(Algorithm1, HundredThousandNestedNotsStopWithR012) {
   EXPECT_NE(d.message.find("nested more than 256 levels"), std::string::npos) << d.message;
 }
 
+// `s = s + s;` forty times would be 2^40 bytes, and `l = [l, l];` 2^40 values: both are R012
+// once they pass kMaxRuntimeValueSize, with the process alive and small. (Sema rejects `+` on
+// tuples and lists, so a literal is the only way a sequence grows.)
+TEST(Algorithm1, ValuesThatDoubleStopWithR012) {
+  const World world = roomWorld();
+  for (const auto& [start, doubling, what] :
+       {std::tuple{"s = \"ab\";\n", "s = s + s;\n", "this string would be 65536 bytes long"},
+        std::tuple{"l = [1];\n", "l = [l, l];\n", "this list would hold 98302 values"}}) {
+    std::string text = start;
+    for (int i = 0; i < 40; ++i) {
+      text += doubling;
+    }
+    text += "forward 1;\n";
+    auto c = compile(text);
+    const VerificationResult r = verifyProgram(*c, world);
+    EXPECT_EQ(r.status, VerificationStatus::Error);
+    const Diagnostic d = onlyError(r);
+    EXPECT_EQ(d.code, codes::EvaluationError);
+    EXPECT_NE(d.message.find(what), std::string::npos) << d.message;
+    EXPECT_NE(d.message.find("at most 65535"), std::string::npos) << d.message;
+    // Stopped at the first doubling past the limit, each earlier line verified.
+    EXPECT_LT(d.message.size(), 300u);
+    EXPECT_EQ(r.verified.size(), 15u);
+  }
+}
+
 TEST(Algorithm1, EndlessLoopStopsAtTheStepLimit) {
   const World world = roomWorld();
   auto c = compile("while True:\n    turnleft 90;\n");
