@@ -2,6 +2,7 @@
 
 #include "codegen/python_limits.h"
 #include "diagnostics/codes.h"
+#include "sema/abstract_value.h"
 #include "sema/nesting.h"
 #include "support/spelling.h"
 
@@ -97,6 +98,14 @@ private:
   bool warnings_;
   SemanticModel model_;
   DiagnosticCap kept_{kMaxSemanticDiagnostics};
+
+  struct WorkItem {
+    const Node* node;
+    bool expanded;
+  };
+  std::vector<WorkItem> workStack_; // evaluate()'s, kept between expressions
+  std::vector<Value> valueStack_;
+  ValueStore store_;
 
   std::unordered_map<std::string_view, uint32_t> ids_;
   std::vector<VarState> vars_;
@@ -198,7 +207,7 @@ void Analyzer::joinInto(size_t base, const std::vector<Delta>& paths, const std:
       }
       joined.must = joined.must && s->must;
       if (joined.may && s->may) {
-        joined.value = join(joined.value, s->value);
+        joined.value = join(joined.value, s->value, store_);
       } else if (s->may) {
         joined.value = s->value;
       }
@@ -585,31 +594,31 @@ void Analyzer::checkRange(const Node* where, const CommandInfo& info, const Comm
 // --- expressions -----------------------------------------------------------------------------
 
 Value Analyzer::evaluate(const Node* root) {
-  // Post-order with an explicit stack: expressions nest as deep as the input likes.
-  struct Item {
-    const Node* node;
-    bool expanded;
-  };
-  std::vector<Item> work{{root, false}};
-  std::vector<Value> values;
-  while (!work.empty()) {
-    Item item = work.back();
-    work.pop_back();
+  // Post-order with an explicit stack: expressions nest as deep as the input likes. The stacks
+  // are members, reused by every expression; a node's operands are the top of valueStack_.
+  const size_t workBase = workStack_.size();
+  const size_t valueBase = valueStack_.size();
+  workStack_.push_back({root, false});
+  while (workStack_.size() > workBase) {
+    const WorkItem item = workStack_.back();
+    workStack_.pop_back();
     const Node* n = item.node;
     if (!item.expanded && !n->children.empty()) {
-      work.push_back({n, true});
+      workStack_.push_back({n, true});
       for (size_t i = n->children.size(); i-- > 0;) {
-        work.push_back({n->children[i], false});
+        workStack_.push_back({n->children[i], false});
       }
       continue;
     }
     const size_t count = item.expanded ? n->children.size() : 0;
-    std::vector<Value> operands(std::make_move_iterator(values.end() - static_cast<long>(count)),
-                                std::make_move_iterator(values.end()));
-    values.resize(values.size() - count);
-    values.push_back(evaluateNode(n, operands));
+    const Value value = evaluateNode(
+        n, std::span<const Value>(valueStack_.data() + valueStack_.size() - count, count));
+    valueStack_.resize(valueStack_.size() - count);
+    valueStack_.push_back(value);
   }
-  return values.empty() ? Value::unknown() : std::move(values.back());
+  const Value result = valueStack_.size() > valueBase ? valueStack_.back() : Value::unknown();
+  valueStack_.resize(valueBase);
+  return result;
 }
 
 Value Analyzer::name(const Node* e) {
@@ -682,7 +691,7 @@ Value Analyzer::evaluateNode(const Node* e, std::span<const Value> operands) {
     return out;
   case NodeKind::String:
     out.type = Type::of(ValueType::String);
-    out.string = std::string(e->text);
+    out.string = e->text; // the tree keeps the decoded text
     return out;
   case NodeKind::Bool:
     out.type = Type::of(ValueType::Bool);
@@ -692,6 +701,8 @@ Value Analyzer::evaluateNode(const Node* e, std::span<const Value> operands) {
     return name(e);
   case NodeKind::Tuple: {
     out.type = Type::tuple(operands.size());
+    std::vector<std::optional<double>> elements;
+    elements.reserve(operands.size());
     for (size_t i = 0; i < operands.size(); ++i) {
       const Type& t = operands[i].type;
       if (!t.isUnknown() && t.kind != ValueType::Number && reporting_ && !operands[i].poisoned) {
@@ -700,8 +711,9 @@ Value Analyzer::evaluateNode(const Node* e, std::span<const Value> operands) {
                "use a list for other values: [\"a\", \"b\"]");
         out.poisoned = true;
       }
-      out.elements.push_back(operands[i].number);
+      elements.push_back(operands[i].number);
     }
+    out.elements = store_.keep(std::move(elements));
     return out;
   }
   case NodeKind::List: {
@@ -849,7 +861,7 @@ Value Analyzer::binary(const Node* e, const Value& lhs, const Value& rhs) {
       out.type = a;
       if (lhs.string && rhs.string &&
           lhs.string->size() + rhs.string->size() <= kMaxConstantStringBytes) {
-        out.string = *lhs.string + *rhs.string;
+        out.string = store_.keep(std::string(*lhs.string) + std::string(*rhs.string));
       }
       return out;
     }

@@ -58,26 +58,6 @@ Type join(const Type& a, const Type& b) {
   return Type::unknown();
 }
 
-Value join(const Value& a, const Value& b) {
-  Value out;
-  out.type = join(a.type, b.type);
-  if (a.number == b.number) {
-    out.number = a.number;
-  }
-  if (a.string == b.string) {
-    out.string = a.string;
-  }
-  if (a.boolean == b.boolean) {
-    out.boolean = a.boolean;
-  }
-  if (a.elements.size() == b.elements.size()) {
-    for (size_t i = 0; i < a.elements.size(); ++i) {
-      out.elements.push_back(a.elements[i] == b.elements[i] ? a.elements[i] : std::nullopt);
-    }
-  }
-  out.poisoned = a.poisoned || b.poisoned;
-  return out;
-}
 
 std::string formatNumber(double value) {
   if (std::isfinite(value) && value == std::floor(value) && std::fabs(value) < 1e15) {

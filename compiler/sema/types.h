@@ -1,11 +1,9 @@
 #pragma once
-// Static types of RCL values (spec section 4) and what the analysis knows of a value: its type
-// and, when constant propagation found one, its constant.
+// Static types of RCL values (spec section 4). What the analysis knows of a value beyond its
+// type, its constant, is sema/abstract_value.h.
 
 #include <cstdint>
-#include <optional>
 #include <string>
-#include <vector>
 
 #include "grammar/command_table.h"
 
@@ -43,29 +41,6 @@ struct Type {
 /// The type of a variable whose reaching definitions have types a and b.
 Type join(const Type& a, const Type& b);
 ValueType joinKinds(ValueType a, ValueType b);
-
-/// A value as far as the analysis knows it: always a type, sometimes a constant.
-struct Value {
-  Type type;
-  std::optional<double> number;
-  std::optional<std::string> string;
-  std::optional<bool> boolean;
-  /// For a tuple: each element's constant, where known.
-  std::vector<std::optional<double>> elements;
-  /// The value came from an expression that holds an error already reported.
-  bool poisoned = false;
-
-  static Value unknown() { return {}; }
-  bool isConstant() const { return number || string || boolean; }
-  friend bool operator==(const Value&, const Value&) = default;
-};
-
-/// The longest string constant the analysis tracks. A longer concatenation is a string of
-/// unknown value: `s = s + s;` forty times would otherwise build 2^40 bytes in the editor.
-inline constexpr size_t kMaxConstantStringBytes = 4096;
-
-/// Join for constant propagation: equal constants stay, different ones become non-constant.
-Value join(const Value& a, const Value& b);
 
 /// A number as RCL prints it in messages: 0.9, 3, -360.
 std::string formatNumber(double value);

@@ -14,7 +14,7 @@ namespace {
 CommandOutput llmFeedback(const CommandContext& context) {
   const Compilation& unit = context.snapshot.unit();
   return {renderLlmFeedback(FileDiagnostics{unit.source(), unit.diagnostics(), unit.omitted()}),
-          false};
+          false, std::nullopt};
 }
 
 /// What `rclc compile` writes; refused, like rclc, for a program with errors.
@@ -29,7 +29,7 @@ CommandOutput generatePython(const CommandContext& context) {
     throw CommandFailed("cannot compile to Python at line " + std::to_string(at.line) + ": " +
                         result.error->message);
   }
-  return {result.python, false};
+  return {result.python, false, std::nullopt};
 }
 
 /// What `rclc cfg` prints: DOT by default, or the JSON graph (docs/cfg.md) as a value.
@@ -37,12 +37,12 @@ CommandOutput showCfg(const CommandContext& context) {
   const Compilation& unit = context.snapshot.unit();
   const std::string format = context.arguments.empty() ? "dot" : context.arguments.front();
   if (format == "json") {
-    return {cfgToJson(unit.cfg(), unit.source()), true};
+    return {cfgToJson(unit.cfg(), unit.source()), true, std::nullopt};
   }
   if (format != "dot") {
     throw CommandFailed("rcl.showCfg: unknown format '" + format + "' (dot or json)");
   }
-  return {cfgToDot(unit.cfg(), unit.source()), false};
+  return {cfgToDot(unit.cfg(), unit.source()), false, std::nullopt};
 }
 
 } // namespace

@@ -1,0 +1,62 @@
+#pragma once
+// What the analysis knows of a value: always a type, sometimes a constant.
+//
+// The analysis copies values constantly (a variable's state is saved on every assignment in a
+// branch, read on every use, joined at every merge), so a Value is trivially copyable: its
+// string and tuple constants are views, into the syntax tree (literals) or into a ValueStore
+// that the analysis owns (concatenations, tuples). Copying one never allocates.
+
+#include <algorithm>
+#include <deque>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "sema/types.h"
+
+namespace rcl {
+
+/// The longest string constant the analysis tracks. A longer concatenation is a string of
+/// unknown value: `s = s + s;` forty times would otherwise build 2^40 bytes in the editor.
+inline constexpr size_t kMaxConstantStringBytes = 4096;
+
+struct Value {
+  Type type;
+  std::optional<double> number;
+  std::optional<std::string_view> string;
+  std::optional<bool> boolean;
+  /// For a tuple: each element's constant, where known.
+  std::span<const std::optional<double>> elements;
+  /// The value came from an expression that holds an error already reported.
+  bool poisoned = false;
+
+  static Value unknown() { return {}; }
+  bool isConstant() const { return number || string || boolean; }
+  friend bool operator==(const Value& a, const Value& b) {
+    return a.type == b.type && a.number == b.number && a.string == b.string &&
+           a.boolean == b.boolean && a.poisoned == b.poisoned &&
+           std::equal(a.elements.begin(), a.elements.end(), b.elements.begin(),
+                      b.elements.end());
+  }
+};
+
+/// Owns the constants Values view that are not in the syntax tree. Addresses stay stable
+/// (deques), and nothing is freed before the analysis ends: it grows with the program text.
+class ValueStore {
+public:
+  std::string_view keep(std::string text) { return strings_.emplace_back(std::move(text)); }
+  std::span<const std::optional<double>> keep(std::vector<std::optional<double>> elements) {
+    return tuples_.emplace_back(std::move(elements));
+  }
+
+private:
+  std::deque<std::string> strings_;
+  std::deque<std::vector<std::optional<double>>> tuples_;
+};
+
+/// Join for constant propagation: equal constants stay, different ones become non-constant.
+Value join(const Value& a, const Value& b, ValueStore& store);
+
+} // namespace rcl
