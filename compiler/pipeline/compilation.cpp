@@ -6,7 +6,6 @@ Compilation::Compilation(SourceText source, CompileOptions options)
     : source_(std::move(source)),
       commands_(options.commands ? options.commands : &CommandTable::builtin()),
       parse_(rcl::parse(source_, *commands_)),
-      cfg_(ControlFlowGraph::build(parse_.tree.root())),
       semantics_(analyse(source_, parse_.tree.root(), *commands_, options.warnings)) {
   // Every phase runs on every program (spec section 6); each skips what an earlier phase
   // already reported.
@@ -23,6 +22,13 @@ Compilation::Compilation(SourceText source, CompileOptions options)
   omitted_.errors += parse_.omittedErrors;
   omitted_ += semantics_.omitted; // analyse() was given options.warnings: it counted none
   diagnostics_ = cap.take();
+}
+
+const ControlFlowGraph& Compilation::cfg() const {
+  std::call_once(cfgBuilt_, [this] {
+    cfg_ = std::make_unique<ControlFlowGraph>(ControlFlowGraph::build(parse_.tree.root()));
+  });
+  return *cfg_;
 }
 
 } // namespace rcl

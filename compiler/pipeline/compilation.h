@@ -2,8 +2,14 @@
 // One compilation of one RCL text: every phase the compiler has, run in order, with all their
 // diagnostics in one sorted list. The CLI, the language server and the verifier all start here,
 // so they can never disagree about what a program means.
+//
+// The control-flow graph is built on first use of cfg(), once, safely from any thread: no
+// diagnostic depends on it, so `rclc check` and the editor's diagnostics on each keystroke do
+// not pay for it (it was 7 % of a keystroke); codegen's users, the verifier, `rclc cfg` and
+// rcl.showCfg do.
 
 #include <memory>
+#include <mutex>
 #include <vector>
 
 #include "cfg/cfg.h"
@@ -29,7 +35,7 @@ public:
   const CommandTable& commands() const { return *commands_; }
   const ParseResult& parse() const { return parse_; }
   const Node* program() const { return parse_.tree.root(); }
-  const ControlFlowGraph& cfg() const { return cfg_; }
+  const ControlFlowGraph& cfg() const;
   const SemanticModel& semantics() const { return semantics_; }
   /// All diagnostics of every phase, sorted by position.
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
@@ -41,7 +47,8 @@ private:
   SourceText source_;
   const CommandTable* commands_;
   ParseResult parse_;
-  ControlFlowGraph cfg_;
+  mutable std::once_flag cfgBuilt_;
+  mutable std::unique_ptr<ControlFlowGraph> cfg_;
   SemanticModel semantics_;
   std::vector<Diagnostic> diagnostics_;
   DiagnosticCounts omitted_;

@@ -1,5 +1,7 @@
-// Front-end throughput: lex alone, lex+parse, and the whole compilation, on generated programs
-// of 1k, 10k and 100k lines. Bytes/s is the figure the floors are stated in (lex+parse >= 50
+// Front-end throughput: lex alone, lex+parse, the whole check (every diagnostic: what `rclc
+// check` and the editor's diagnostics cost), and the check plus the control-flow graph (what
+// codegen and the verifier start from; Compilation builds the graph on first use), on generated
+// programs of 1k, 10k and 100k lines. Bytes/s is the figure the floors are stated in (lex+parse >= 50
 // MB/s); per-line time across the three sizes shows whether growth is linear.
 #include <benchmark/benchmark.h>
 
@@ -55,8 +57,18 @@ void BM_FullCheck(benchmark::State& state) {
   report(state, text);
 }
 
+void BM_CheckAndCfg(benchmark::State& state) {
+  const std::string& text = program(state.range(0));
+  for (auto _ : state) {
+    rcl::Compilation compilation(rcl::SourceText("bench.rcl", text));
+    benchmark::DoNotOptimize(compilation.cfg().nodes().data());
+  }
+  report(state, text);
+}
+
 BENCHMARK(BM_Lex)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LexParse)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FullCheck)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CheckAndCfg)->Arg(1000)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 } // namespace
