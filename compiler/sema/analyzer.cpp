@@ -57,9 +57,15 @@ private:
   // --- state ---------------------------------------------------------------------------
   uint32_t varId(std::string_view name);
   void set(uint32_t var, VarState state);
-  Delta capture(size_t base) const;
+  Delta capture(size_t base);
+  /// True the first time `var` is seen since the last ++sightings_: capture() and joinInto()
+  /// collect each variable once without a set per call.
+  bool firstSight(uint32_t var);
   void rollback(size_t base);
-  void joinInto(size_t base, const std::vector<Delta>& paths, const std::string& why);
+  /// `statement` is the if or loop whose paths join: it names the path on which a command
+  /// may not run (whyMissing), a text built only when a prerequisite message needs it.
+  void joinInto(size_t base, const std::vector<Delta>& paths, const Node* statement);
+  std::string whyMissing(const Node* statement) const;
   uint64_t bit(uint16_t command) const { return command < 64 ? 1ULL << command : 0; }
 
   // --- walking -------------------------------------------------------------------------
@@ -73,6 +79,7 @@ private:
 
   // --- expressions ---------------------------------------------------------------------
   Value evaluate(const Node* e);
+  Value evaluateDeep(const Node* e);
   Value evaluateNode(const Node* e, std::span<const Value> operands);
   Value name(const Node* e);
   Value binary(const Node* e, const Value& lhs, const Value& rhs);
@@ -103,13 +110,19 @@ private:
     const Node* node;
     bool expanded;
   };
-  std::vector<WorkItem> workStack_; // evaluate()'s, kept between expressions
+  std::vector<WorkItem> workStack_; // evaluateDeep()'s, kept between expressions
   std::vector<Value> valueStack_;
+  /// Levels evaluate() recurses before handing the rest to evaluateDeep(): far below what any
+  /// stack holds, far above what real expressions nest.
+  static constexpr size_t kRecursiveEvaluationDepth = 64;
+  size_t evaluationDepth_ = 0;
   ValueStore store_;
 
   std::unordered_map<std::string_view, uint32_t> ids_;
   std::vector<VarState> vars_;
   std::vector<std::pair<uint32_t, VarState>> log_;
+  std::vector<uint32_t> seen_; // per variable: the sightings_ count it was last seen at
+  uint32_t sightings_ = 0;
   size_t openScopes_ = 0; // arms and loop bodies being analysed, which roll the log back
   CommandState ran_;
   std::vector<std::string> missingWhy_; // per command: a path on which it does not run
@@ -145,12 +158,23 @@ void Analyzer::set(uint32_t var, VarState state) {
   vars_[var] = std::move(state);
 }
 
-Delta Analyzer::capture(size_t base) const {
+bool Analyzer::firstSight(uint32_t var) {
+  if (seen_.size() < vars_.size()) {
+    seen_.resize(vars_.size(), 0);
+  }
+  if (seen_[var] == sightings_) {
+    return false;
+  }
+  seen_[var] = sightings_;
+  return true;
+}
+
+Delta Analyzer::capture(size_t base) {
   Delta d;
-  std::unordered_set<uint32_t> seen;
+  ++sightings_;
   for (size_t i = base; i < log_.size(); ++i) {
     const uint32_t var = log_[i].first;
-    if (seen.insert(var).second) {
+    if (firstSight(var)) {
       d.vars.emplace_back(var, vars_[var]);
     }
   }
@@ -166,7 +190,19 @@ void Analyzer::rollback(size_t base) {
   }
 }
 
-void Analyzer::joinInto(size_t base, const std::vector<Delta>& paths, const std::string& why) {
+std::string Analyzer::whyMissing(const Node* s) const {
+  const std::string line = std::to_string(this->line(s->range.begin));
+  if (s->kind == NodeKind::If) {
+    const size_t arms = (s->children.size() - (s->hasElse() ? 1 : 0)) / 2;
+    const bool several = s->hasElse() || arms > 1;
+    return "when " + std::string(several ? "some branch" : "the condition") +
+           " of the 'if' on line " + line + (several ? " is taken" : " is false");
+  }
+  return "when the " + std::string(s->kind == NodeKind::For ? "'for'" : "'while'") +
+         " loop on line " + line + " runs zero times";
+}
+
+void Analyzer::joinInto(size_t base, const std::vector<Delta>& paths, const Node* statement) {
   // The current state is the base (everything after `base` rolled back). Join the live paths.
   std::vector<const Delta*> live;
   for (const Delta& d : paths) {
@@ -180,10 +216,10 @@ void Analyzer::joinInto(size_t base, const std::vector<Delta>& paths, const std:
   }
   alive_ = true;
   std::vector<uint32_t> touched;
-  std::unordered_set<uint32_t> seen;
+  ++sightings_;
   for (const Delta* d : live) {
     for (const auto& [var, _] : d->vars) {
-      if (seen.insert(var).second) {
+      if (firstSight(var)) {
         touched.push_back(var);
       }
     }
@@ -228,7 +264,7 @@ void Analyzer::joinInto(size_t base, const std::vector<Delta>& paths, const std:
   for (size_t c = 0; c < missingWhy_.size() && c < 64; ++c) {
     if ((out.may & bit(static_cast<uint16_t>(c))) && !(out.must & bit(static_cast<uint16_t>(c))) &&
         missingWhy_[c].empty()) {
-      missingWhy_[c] = why;
+      missingWhy_[c] = whyMissing(statement);
     }
   }
   ran_ = out;
@@ -326,7 +362,7 @@ void Analyzer::assign(const Node* target, Value value, bool poisoned) {
     VariableInfo& info = model_.variables[var];
     info.type = info.definitions.empty() ? state.value.type : join(info.type, state.value.type);
     info.definitions.push_back(target->range);
-    model_.nameTypes[target] = state.value.type;
+    model_.nameTypes.add(target, state.value.type);
   }
   set(var, std::move(state));
 }
@@ -360,10 +396,7 @@ void Analyzer::ifStatement(const Node* s, size_t depth) {
     paths.push_back({{}, before, true}); // no arm taken
   }
   --openScopes_;
-  const std::string why = "when " + std::string(s->hasElse() || arms > 1 ? "some branch" : "the condition") +
-                          " of the 'if' on line " + std::to_string(line(s->range.begin)) +
-                          (s->hasElse() || arms > 1 ? " is taken" : " is false");
-  joinInto(base, paths, why);
+  joinInto(base, paths, s);
 }
 
 void Analyzer::loopBody(const Node* s, size_t depth, const Value& element) {
@@ -398,8 +431,6 @@ void Analyzer::loop(const Node* s, size_t depth) {
   const size_t base = log_.size();
   const CommandState before = ran_;
   const bool wasReporting = reporting_;
-  const std::string why = "when the " + std::string(isFor ? "'for'" : "'while'") + " loop on line " +
-                          std::to_string(line(s->range.begin)) + " runs zero times";
 
   // Pass 1, quiet: one run of the body from the state before the loop.
   if (wasReporting) {
@@ -417,7 +448,7 @@ void Analyzer::loop(const Node* s, size_t depth) {
     ran_ = before;
     alive_ = true;
     paths.push_back({{}, before, true}); // zero runs
-    joinInto(base, paths, why); // the loop head: before the loop, or after any pass of it
+    joinInto(base, paths, s); // the loop head: before the loop, or after any pass of it
     alive_ = true;
     reporting_ = true;
   }
@@ -450,7 +481,7 @@ void Analyzer::loop(const Node* s, size_t depth) {
     d.hint = "add a 'break' when the task is done, or loop while a condition holds";
     keep(std::move(d));
   }
-  joinInto(headBase, exits, why);
+  joinInto(headBase, exits, s);
 }
 
 // --- commands --------------------------------------------------------------------------------
@@ -593,9 +624,31 @@ void Analyzer::checkRange(const Node* where, const CommandInfo& info, const Comm
 
 // --- expressions -----------------------------------------------------------------------------
 
-Value Analyzer::evaluate(const Node* root) {
-  // Post-order with an explicit stack: expressions nest as deep as the input likes. The stacks
-  // are members, reused by every expression; a node's operands are the top of valueStack_.
+Value Analyzer::evaluate(const Node* e) {
+  // Recursion for the usual shallow expression; past kRecursiveEvaluationDepth the rest of the
+  // subtree goes to evaluateDeep, whose stack is a vector: expressions nest as deep as the
+  // input likes. Operands are the top of valueStack_ either way.
+  if (evaluationDepth_ >= kRecursiveEvaluationDepth) {
+    return evaluateDeep(e);
+  }
+  const size_t count = e->children.size();
+  if (count == 0) {
+    return evaluateNode(e, {});
+  }
+  ++evaluationDepth_;
+  const size_t base = valueStack_.size();
+  for (const Node* child : e->children) {
+    const Value operand = evaluate(child);
+    valueStack_.push_back(operand);
+  }
+  const Value result = evaluateNode(e, std::span<const Value>(valueStack_.data() + base, count));
+  valueStack_.resize(base);
+  --evaluationDepth_;
+  return result;
+}
+
+Value Analyzer::evaluateDeep(const Node* root) {
+  // Post-order with an explicit stack; a node's operands are the top of valueStack_.
   const size_t workBase = workStack_.size();
   const size_t valueBase = valueStack_.size();
   workStack_.push_back({root, false});
@@ -626,7 +679,7 @@ Value Analyzer::name(const Node* e) {
   const VarState& state = vars_[var];
   if (reporting_) {
     model_.variables[var].uses.push_back(e->range);
-    model_.nameTypes[e] = state.must ? state.value.type : Type::unknown();
+    model_.nameTypes.add(e, state.must ? state.value.type : Type::unknown());
   }
   if (state.must) {
     return state.value;
@@ -1040,12 +1093,36 @@ SemanticModel Analyzer::run(const Node* program) {
       }
     }
   }
+  model_.nameTypes.seal();
   model_.diagnostics = kept_.take();
   model_.omitted = kept_.omitted();
   return std::move(model_);
 }
 
 } // namespace
+
+const Type* NameTypes::find(const Node* name) const {
+  if (name == nullptr) {
+    return nullptr;
+  }
+  const uint32_t offset = name->range.begin;
+  // The last entry at this offset, as a map's last write would be (there is only one).
+  const auto it = std::upper_bound(entries_.begin(), entries_.end(), offset,
+                                   [](uint32_t o, const Entry& e) { return o < e.offset; });
+  return it != entries_.begin() && std::prev(it)->offset == offset ? &std::prev(it)->type
+                                                                    : nullptr;
+}
+
+void NameTypes::seal() {
+  // The analysis visits names almost in source order (an if's conditions come before its arms,
+  // a for's target after its list), so the sort usually finds little to do. Each name node is
+  // recorded once: only the reporting pass records, and it visits each node once.
+  const auto byOffset = [](const Entry& a, const Entry& b) { return a.offset < b.offset; };
+  if (!std::is_sorted(entries_.begin(), entries_.end(), byOffset)) {
+    std::stable_sort(entries_.begin(), entries_.end(), byOffset);
+  }
+  entries_.shrink_to_fit();
+}
 
 SemanticModel analyse(const SourceText& source, const Node* program, const CommandTable& commands,
                       bool warnings) {

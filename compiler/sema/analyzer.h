@@ -45,14 +45,34 @@ struct VariableInfo {
   Type type; // the join over every definition
 };
 
+/// What the analysis knew at each Name node (a use or a definition): a flat table sorted by the
+/// name's offset, built once per analysis. (A hash map from node to type cost 5 % of a full
+/// check and 300 bytes per name; this costs 8 bytes per name.)
+class NameTypes {
+public:
+  /// The type at this Name node, or nullptr when the analysis never reached it (unreachable
+  /// code, a statement with errors).
+  const Type* find(const Node* name) const;
+
+  // For the analyser: add in any order, then seal() once.
+  void add(const Node* name, Type type) { entries_.push_back({name->range.begin, type}); }
+  void seal();
+
+private:
+  struct Entry {
+    uint32_t offset;
+    Type type;
+  };
+  std::vector<Entry> entries_;
+};
+
 struct SemanticModel {
   std::vector<Diagnostic> diagnostics; // at most kMaxSemanticDiagnostics, sorted by position
   /// Diagnostics past kMaxSemanticDiagnostics: counted, not kept, so a file of a million
   /// mistakes costs bounded memory. Compilation adds them to what it reports as omitted.
   DiagnosticCounts omitted;
   std::vector<VariableInfo> variables; // in order of first appearance
-  /// What the analysis knew at each Name node (a use or a definition).
-  std::unordered_map<const Node*, Type> nameTypes;
+  NameTypes nameTypes;
 };
 
 /// Most diagnostics one analysis keeps (as the parser keeps kMaxSyntaxDiagnostics).

@@ -25,10 +25,8 @@ std::string variableDocumentation(const Compilation& unit, const VariableHit& hi
   Type type = hit.variable ? hit.variable->type : Type::unknown();
   // The type at this occurrence is sharper than the join over every definition.
   if (const Node* name = nameNodeAt(unit, hit.range)) {
-    if (auto it = unit.semantics().nameTypes.find(name); it != unit.semantics().nameTypes.end()) {
-      if (!it->second.isUnknown()) {
-        type = it->second;
-      }
+    if (const Type* here = unit.semantics().nameTypes.find(name); here && !here->isUnknown()) {
+      type = *here;
     }
   }
   std::string text =

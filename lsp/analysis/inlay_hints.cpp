@@ -48,11 +48,10 @@ std::vector<InlayHintInfo> inlayHints(const Compilation& unit, TextRange range) 
     const bool definesName = node->kind == NodeKind::Assign || node->kind == NodeKind::For;
     if (definesName && node->child(0) && node->child(0)->kind == NodeKind::Name) {
       const Node* name = node->child(0);
-      const auto& types = unit.semantics().nameTypes;
-      if (auto it = types.find(name);
-          it != types.end() && !it->second.isUnknown() && typed.insert(name->text).second) {
+      const Type* type = unit.semantics().nameTypes.find(name);
+      if (type && !type->isUnknown() && typed.insert(name->text).second) {
         hints.push_back(
-            {name->range.end, ": " + std::string(toString(it->second.kind)), InlayHintKind::Type});
+            {name->range.end, ": " + std::string(toString(type->kind)), InlayHintKind::Type});
       }
     }
     for (size_t i = node->children.size(); i-- > 0;) {
