@@ -1,6 +1,7 @@
 #include "source/source_text.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace rcl {
 
@@ -44,11 +45,18 @@ uint32_t utf8SequenceLength(std::string_view text, size_t i) {
 
 SourceText::SourceText(std::string path, std::string text)
     : path_(std::move(path)), text_(std::move(text)) {
+  lineStarts_.reserve(text_.size() / 32 + 1); // a guess; lines of real programs are ~30 bytes
   lineStarts_.push_back(0);
-  for (uint32_t i = 0; i < text_.size(); ++i) {
-    if (text_[i] == '\n' && i + 1 < text_.size()) {
-      lineStarts_.push_back(i + 1);
+  // memchr rather than a byte loop: this runs on every keystroke in the editor.
+  const char* const begin = text_.data();
+  const char* const end = begin + text_.size();
+  for (const char* p = begin; p < end;) {
+    const auto* newline = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)));
+    if (newline == nullptr || newline + 1 >= end) {
+      break;
     }
+    lineStarts_.push_back(static_cast<uint32_t>(newline + 1 - begin));
+    p = newline + 1;
   }
 }
 
