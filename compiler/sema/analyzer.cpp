@@ -28,7 +28,6 @@ struct VarState {
 struct CommandState {
   uint64_t must = 0;
   uint64_t may = 0;
-  friend bool operator==(const CommandState&, const CommandState&) = default;
 };
 
 /// The state at the end of one path, as changes from a base state.

@@ -99,11 +99,6 @@ void checkRenderers(const Compilation& c) {
 
 } // namespace
 
-bool isPythonLimitRefusal(const std::string& message) {
-  return message.rfind("blocks nested deeper than " + std::to_string(kMaxBlockDepth), 0) == 0 ||
-         message.rfind("loops nested deeper than " + std::to_string(kMaxLoopDepth), 0) == 0;
-}
-
 namespace {
 
 void checkPython(const Compilation& c) {
@@ -120,9 +115,9 @@ void checkPython(const Compilation& c) {
     require(result.error->range.end <= c.source().size(), "codegen error outside the document");
   }
   if (!c.hasErrors() && !result.ok()) {
-    // The two documented refusals of valid RCL (python_emitter.h, "Limits Python itself has").
-    require(isPythonLimitRefusal(result.error->message),
-            "a program without errors was refused by codegen:", result.error->message);
+    // Nesting past what CPython compiles is a semantic error (M009, M010), so check and
+    // compile agree: codegen never refuses a program that checks clean.
+    fail("a program without errors was refused by codegen:", result.error->message);
   }
 }
 

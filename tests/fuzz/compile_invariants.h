@@ -5,16 +5,10 @@
 // program that checks clean compiles to a printable-ASCII Python module. A broken invariant
 // aborts, so libFuzzer reports it like a crash. Shared by rcl-fuzz-compile and rcl-fuzz-mutate.
 
-#include <string>
 #include <string_view>
 
 namespace rcl::fuzz {
 
 void checkCompilation(std::string_view text);
-
-/// True for codegen's refusals of valid RCL that CPython could not compile (blocks nested
-/// deeper than kMaxBlockDepth, loops deeper than kMaxLoopDepth); any other refusal of a program
-/// without errors is a bug.
-bool isPythonLimitRefusal(const std::string& message);
 
 } // namespace rcl::fuzz

@@ -93,9 +93,6 @@ int main(int argc, char** argv) {
       continue;
     }
     const rcl::CodegenResult result = rcl::emitPython(c.program(), c.source(), c.commands());
-    if (!result.ok() && rcl::fuzz::isPythonLimitRefusal(result.error->message)) {
-      continue; // documented: valid RCL that CPython cannot compile
-    }
     if (!result.ok()) {
       std::cout << file.string() << ": checks clean but codegen refuses it: "
                 << result.error->message << "\n";
