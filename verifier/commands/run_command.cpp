@@ -27,11 +27,7 @@ namespace rcl::driver {
 
 namespace {
 
-struct RunOptions {
-  std::string file;
-  std::string world;
-  std::string format = "human";
-  std::string color = "auto";
+struct RunOptions : ProgramWorldOptions {
   int maxRounds = 50;
   std::string svg; // --svg FILE: every round on the map as the robot revealed it
 };
@@ -221,14 +217,7 @@ Runner addRunCommand(CLI::App& app) {
   CLI::App* run = app.add_subcommand(
       "run", "Run a program on the simulated robot: verify, execute the verified part on the "
              "world's truth map, update what the robot knows, resume (the VeBot loop)");
-  run->add_option("file", options->file, "RCL file ('-' reads standard input)")->required();
-  run->add_option("--world,-w", options->world, "World file (YAML)")
-      ->required()
-      ->type_name("WORLD.yaml");
-  run->add_option("--format,-f", options->format, "Output format")
-      ->check(CLI::IsMember({"human", "json"}));
-  run->add_option("--color", options->color, "Colour in human output")
-      ->check(CLI::IsMember({"auto", "always", "never"}));
+  addProgramWorldOptions(*run, *options, {"human", "json"});
   run->add_option("--max-rounds", options->maxRounds, "Give up after this many rounds")
       ->check(CLI::Range(1, 100000));
   run->add_option("--svg", options->svg,

@@ -20,11 +20,7 @@ namespace rcl::driver {
 
 namespace {
 
-struct VerifyOptions {
-  std::string file;
-  std::string world;
-  std::string format = "human";
-  std::string color = "auto";
+struct VerifyOptions : ProgramWorldOptions {
   bool noWarnings = false;
   std::string svg; // --svg FILE: the picture of the pass
 };
@@ -126,14 +122,7 @@ Runner addVerifyCommand(CLI::App& app) {
   CLI::App* verify = app.add_subcommand(
       "verify", "Verify a program against a world: collisions, reachability, arm workspace and "
                 "gripper state, from the world's start (one pass of VeBot's Algorithm 1)");
-  verify->add_option("file", options->file, "RCL file ('-' reads standard input)")->required();
-  verify->add_option("--world,-w", options->world, "World file (YAML: map, robot, objects)")
-      ->required()
-      ->type_name("WORLD.yaml");
-  verify->add_option("--format,-f", options->format, "Output format")
-      ->check(CLI::IsMember({"human", "json", "llm"}));
-  verify->add_option("--color", options->color, "Colour in human output")
-      ->check(CLI::IsMember({"auto", "always", "never"}));
+  addProgramWorldOptions(*verify, *options, {"human", "json", "llm"});
   verify->add_flag("--no-warnings", options->noWarnings, "Leave warnings out");
   verify
       ->add_option("--svg", options->svg,
