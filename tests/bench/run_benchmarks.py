@@ -2,12 +2,22 @@
 """Runs the performance suite and prints one markdown table (kept in docs/performance.md).
 
     tests/bench/run_benchmarks.py [BUILD_DIR] [--repetitions N] [--keystrokes N] [--only REGEX]
+                                  [--cpu N]
 
 BUILD_DIR (default: build) must already hold the bench binaries and rcl-lsp; nothing is built
-here. Every row is its own process (one Google Benchmark case through --benchmark_filter, or one
---case of the keystroke bench), because the peak resident memory the kernel keeps is per
-process: read from wait4 for the benchmarks, from the server's VmHWM for the language server
+here. Every row's peak memory comes from a process of its own (one Google Benchmark case through
+--benchmark_filter, or one --case of the keystroke bench), because the peak resident memory the
+kernel keeps is per process: read from wait4 for the benchmarks, from the server's VmHWM for the language server
 (the server is the keystroke bench's child, and its memory is the one the floor is about).
+
+Google Benchmark rows run pinned to one CPU (--cpu, default 0; -1 leaves them free). The two
+vCPUs of the project's VM have been measured 1.5x apart in speed at the same moment, so rows
+free to land on either made 1k vs 100k look nonlinear when it was only the core. The keystroke
+rows are not pinned: the bench and the server are two processes that take turns.
+
+The front end's times (lex, parse, check: the rows with a linear-growth floor) come from one
+process per benchmark family with the sizes' repetitions randomly interleaved, so that the
+VM's speed drifting during the run does not read as nonlinear growth (family_timings).
 
 The table goes to stdout, progress to stderr. Standard library only.
 """
@@ -36,7 +46,8 @@ SERVER = "lsp/rcl-lsp"
 LABELS = {
     "BM_Lex": "lex",
     "BM_LexParse": "lex + parse",
-    "BM_FullCheck": "full check (lex, parse, CFG, semantic analysis)",
+    "BM_FullCheck": "full check (lex, parse, semantic analysis: every diagnostic)",
+    "BM_CheckAndCfg": "full check + control-flow graph (what codegen and the verifier use)",
     "BM_GotoWarm": "goto across the map, warm",
     "BM_GotoCold": "goto across the map, cold (first goto on a map version)",
     "BM_GotoUnreachableWarm": "goto to a walled-in goal, warm",
@@ -65,14 +76,18 @@ def log(message):
     print(message, file=sys.stderr, flush=True)
 
 
-def run_measured(argv):
+PIN_CPU = None  # the CPU Google Benchmark rows run on; None: any
+
+
+def run_measured(argv, pin=None):
     """Runs argv to completion; returns (stdout, stderr, exit status, peak RSS of the child in KiB).
 
     The child is reaped with os.wait4, whose rusage is that one process's (and its waited-for
     children's): RUSAGE_CHILDREN would be the largest of every row so far.
     """
     with tempfile.TemporaryFile() as out, tempfile.TemporaryFile() as err:
-        process = subprocess.Popen(argv, stdout=out, stderr=err)
+        preexec = (lambda: os.sched_setaffinity(0, {pin})) if pin is not None else None
+        process = subprocess.Popen(argv, stdout=out, stderr=err, preexec_fn=preexec)
         _, status, usage = os.wait4(process.pid, 0)
         process.returncode = os.waitstatus_to_exitcode(status)  # reaped: Popen must not wait
         out.seek(0)
@@ -169,7 +184,7 @@ def google_benchmark(path, name, repetitions):
     """One case as its own process: (median entry or None, error text or None, peak KiB)."""
     argv = [path, f"--benchmark_filter=^{re.escape(name)}$", "--benchmark_format=json",
             f"--benchmark_repetitions={repetitions}", "--benchmark_report_aggregates_only=true"]
-    out, err, code, peak = run_measured(argv)
+    out, err, code, peak = run_measured(argv, PIN_CPU)
     if code != 0:
         return None, f"exit {code}: {err.strip()[-200:]}", peak
     try:
@@ -204,18 +219,62 @@ def verdict(ok):
     return "met" if ok else "**NOT met**"
 
 
+def family_timings(path, names, repetitions):
+    """Medians of every case in `names`, one process, repetitions randomly interleaved.
+
+    The linear-growth floor compares the 1k case with the 100k one. Run minutes apart, they
+    measured this VM's speed as much as the code (a core's speed moved 1.5x within a run);
+    interleaved in one process, a drift slows every size alike. Returns {name: entry}, or
+    {name: error text} for a failed case.
+    """
+    pattern = "^(" + "|".join(re.escape(n) for n in names) + ")$"
+    argv = [path, f"--benchmark_filter={pattern}", "--benchmark_format=json",
+            f"--benchmark_repetitions={repetitions}", "--benchmark_report_aggregates_only=true",
+            "--benchmark_enable_random_interleaving=true"]
+    out, err, code, _ = run_measured(argv, PIN_CPU)
+    if code != 0:
+        return {n: f"exit {code}: {err.strip()[-200:]}" for n in names}
+    try:
+        entries = json.loads(out)["benchmarks"]
+    except (ValueError, KeyError):
+        return {n: "no JSON output" for n in names}
+    result = {}
+    for entry in entries:
+        name = entry.get("run_name", entry.get("name"))
+        if entry.get("error_occurred"):
+            result[name] = entry.get("error_message", "error")
+        elif entry.get("aggregate_name") == "median" or (
+                repetitions == 1 and entry.get("run_type", "iteration") == "iteration"):
+            result[name] = entry
+    return {n: result.get(n, "no result") for n in names}
+
+
+def peak_rss(path, name):
+    """The peak RSS of one case in a process of its own (one short repetition)."""
+    argv = [path, f"--benchmark_filter=^{re.escape(name)}$", "--benchmark_repetitions=1",
+            "--benchmark_min_time=0.05", "--benchmark_format=json"]
+    _, _, _, peak = run_measured(argv, PIN_CPU)
+    return peak
+
+
 def frontend_rows(path, repetitions, only):
     rows = []
     per_line_1k = {}
-    for name in list_cases(path):
-        if only and not re.search(only, name):
-            continue
-        log(f"  {name}")
+    cases = [n for n in list_cases(path) if not only or re.search(only, n)]
+    families = {}
+    for name in cases:
+        families.setdefault(split_name(name)[0], []).append(name)
+    timings = {}
+    for prefix, names in families.items():
+        log(f"  {prefix} ({len(names)} sizes, interleaved)")
+        timings.update(family_timings(path, names, repetitions))
+    for name in cases:
         prefix, lines = split_name(name)
-        entry, error, peak = google_benchmark(path, name, repetitions)
-        if error:
+        peak = peak_rss(path, name)
+        entry = timings[name]
+        if isinstance(entry, str):
             rows.append(row(LABELS.get(prefix, prefix), f"{lines} lines", "—", rss=fmt_mb(peak),
-                            met=f"error: {error}"))
+                            met=f"error: {entry}"))
             continue
         ms = to_ms(entry["cpu_time"], entry["time_unit"])
         mbps = entry["bytes_per_second"] / 1e6
@@ -306,8 +365,15 @@ def main():
     parser.add_argument("--keystrokes", type=int, default=200,
                         help="keystrokes per document (a quarter of them at 100k lines)")
     parser.add_argument("--only", help="run only the rows whose benchmark name matches")
+    parser.add_argument("--cpu", type=int, default=0,
+                        help="CPU the Google Benchmark rows are pinned to (-1: not pinned)")
     args = parser.parse_args()
     build = args.build
+    global PIN_CPU
+    PIN_CPU = args.cpu if args.cpu >= 0 else None
+    if PIN_CPU is not None and PIN_CPU not in os.sched_getaffinity(0):
+        log(f"--cpu {PIN_CPU}: this process may not run there (CPUs {sorted(os.sched_getaffinity(0))})")
+        return 2
 
     missing = [p for p in (FRONTEND, MOTION, VERIFY, KEYSTROKE, SERVER)
                if not os.access(os.path.join(build, p), os.X_OK)]
@@ -341,7 +407,9 @@ def main():
     print()
     print(f"Median of {args.repetitions} repetitions of Google Benchmark's CPU time; MB/s is "
           f"10⁶ bytes of source per CPU second; linear: time per line at most {LINEAR_SLACK}× the "
-          f"1k-line document's. Peak RSS: the benchmark process's (wait4), the server's VmHWM for "
+          f"1k-line document's. "
+          f"{'Benchmark rows pinned to CPU ' + str(PIN_CPU) if PIN_CPU is not None else 'Not pinned'}; "
+          f"keystroke rows not pinned. Peak RSS: the benchmark process's (wait4), the server's VmHWM for "
           f"the language server. Keystrokes: wall-clock round trips, time is the server's CPU per "
           f"keystroke. Load average at the end {end_load[0]:.2f}; "
           f"{time.monotonic() - started:.0f} s in all.")
