@@ -6,6 +6,8 @@
 // string and tuple constants are views, into the syntax tree (literals) or into a ValueStore
 // that the analysis owns (concatenations, tuples). Copying one never allocates.
 
+#include "sema/types.h"
+
 #include <algorithm>
 #include <deque>
 #include <optional>
@@ -13,8 +15,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include "sema/types.h"
 
 namespace rcl {
 
@@ -37,8 +37,7 @@ struct Value {
   friend bool operator==(const Value& a, const Value& b) {
     return a.type == b.type && a.number == b.number && a.string == b.string &&
            a.boolean == b.boolean && a.poisoned == b.poisoned &&
-           std::equal(a.elements.begin(), a.elements.end(), b.elements.begin(),
-                      b.elements.end());
+           std::equal(a.elements.begin(), a.elements.end(), b.elements.begin(), b.elements.end());
   }
 };
 

@@ -51,7 +51,8 @@ SourceText::SourceText(std::string path, std::string text)
   const char* const begin = text_.data();
   const char* const end = begin + text_.size();
   for (const char* p = begin; p < end;) {
-    const auto* newline = static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)));
+    const auto* newline =
+        static_cast<const char*>(std::memchr(p, '\n', static_cast<size_t>(end - p)));
     if (newline == nullptr || newline + 1 >= end) {
       break;
     }

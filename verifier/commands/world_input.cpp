@@ -23,8 +23,7 @@ void addProgramWorldOptions(CLI::App& command, ProgramWorldOptions& options,
   command.add_option("--world,-w", options.world, "World file (YAML: map, robot, objects)")
       ->required()
       ->type_name("WORLD.yaml");
-  command.add_option("--format,-f", options.format, "Output format")
-      ->check(CLI::IsMember(formats));
+  command.add_option("--format,-f", options.format, "Output format")->check(CLI::IsMember(formats));
   command.add_option("--color", options.color, "Colour in human output")
       ->check(CLI::IsMember({"auto", "always", "never"}));
 }
