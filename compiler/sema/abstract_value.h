@@ -41,17 +41,32 @@ struct Value {
   }
 };
 
+/// All the concatenated string constants one analysis keeps, in bytes. Nothing in the store is
+/// freed before the analysis ends, so without a budget 300 000 lines of `t = s + s;` with a
+/// 2 KB `s` would keep 1.2 GB; past it a concatenation is a string of unknown value.
+inline constexpr size_t kMaxConstantStoreBytes = size_t{16} << 20;
+
 /// Owns the constants Values view that are not in the syntax tree. Addresses stay stable
-/// (deques), and nothing is freed before the analysis ends: it grows with the program text.
+/// (deques), and nothing is freed before the analysis ends. Tuples grow with the analysis's
+/// own work (one array per tuple expression evaluated or join that changes one); strings are
+/// held to kMaxConstantStoreBytes.
 class ValueStore {
 public:
-  std::string_view keep(std::string text) { return strings_.emplace_back(std::move(text)); }
+  /// The kept text, or nothing once the string budget is spent.
+  std::optional<std::string_view> keep(std::string text) {
+    if (text.size() > kMaxConstantStoreBytes - stringBytes_) {
+      return std::nullopt;
+    }
+    stringBytes_ += text.size();
+    return strings_.emplace_back(std::move(text));
+  }
   std::span<const std::optional<double>> keep(std::vector<std::optional<double>> elements) {
     return tuples_.emplace_back(std::move(elements));
   }
 
 private:
   std::deque<std::string> strings_;
+  size_t stringBytes_ = 0;
   std::deque<std::vector<std::optional<double>>> tuples_;
 };
 

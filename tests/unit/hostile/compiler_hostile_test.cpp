@@ -295,6 +295,23 @@ TEST(HostilePipeline, AStringThatDoublesSixtyTimes) {
   expectBounded(o, 64, 10); // measured: 20 MiB, 0.05 s; before the cap it never finished
 }
 
+TEST(HostilePipeline, ThreeHundredThousandConcatenationsOfTwoKilobytes) {
+  // Every concatenated constant stays in the analysis's ValueStore until it ends; its budget
+  // (kMaxConstantStoreBytes, 16 MiB) keeps this at megabytes, not the 1.2 GB it would be.
+  std::string text = "s = \"" + std::string(2000, 'a') + "\";\n";
+  for (int i = 0; i < 300000; ++i) {
+    text += "t = s + s;\n";
+  }
+  text += "say t;\n";
+  // The check alone (what the editor runs on each keystroke): tokens and tree are the floor.
+  const Outcome o = runIsolated([&] {
+    const Compilation c(SourceText("hostile.rcl", text));
+    return "codes: " + codesOf(c) + "\n";
+  });
+  EXPECT_EQ(o.output, "codes: \n");
+  expectBounded(o, 320, 20); // measured: 189 MiB, 0.9 s; with no budget it took 1327 MiB
+}
+
 TEST(HostileCli, HundredMegabyteFileThroughRclcCheck) {
   // examples/programs/fetch_bottle.rcl (an LLM-style program: comments, commands, one if)
   // repeated to 100 MB (20 MB under a sanitizer, whose point is memory errors, not this bound).
