@@ -7,6 +7,18 @@
 
 namespace rcl {
 
+Diagnostic makeDiagnostic(Phase phase, Severity severity, std::string_view code, TextRange range,
+                          std::string message, std::string hint) {
+  Diagnostic d;
+  d.phase = phase;
+  d.severity = severity;
+  d.code = std::string(code);
+  d.range = range;
+  d.message = std::move(message);
+  d.hint = std::move(hint);
+  return d;
+}
+
 std::string_view toString(Phase phase) {
   switch (phase) {
   case Phase::Lexical:

@@ -45,6 +45,11 @@ struct Diagnostic {
   bool unnecessary = false; // code that does nothing (unused variable, unreachable statement)
 };
 
+/// A diagnostic with its cause and fix, before any fix-its or related places are added: what
+/// every phase starts from.
+Diagnostic makeDiagnostic(Phase phase, Severity severity, std::string_view code, TextRange range,
+                          std::string message, std::string hint);
+
 /// Orders diagnostics by position, then by phase, so every renderer shows the same order.
 void sortDiagnostics(std::vector<Diagnostic>& diagnostics);
 

@@ -96,14 +96,8 @@ struct Describer {
 };
 
 Diagnostic make(std::string_view code, TextRange range, std::string message, std::string hint) {
-  Diagnostic d;
-  d.phase = Phase::Syntactic;
-  d.severity = Severity::Error;
-  d.code = std::string(code);
-  d.range = range;
-  d.message = std::move(message);
-  d.hint = std::move(hint);
-  return d;
+  return makeDiagnostic(Phase::Syntactic, Severity::Error, code, range, std::move(message),
+                        std::move(hint));
 }
 
 /// Where a complaint about token i goes: the token itself, or for an end of line or file the

@@ -279,13 +279,11 @@ void Analyzer::block(const Node* b, size_t depth) {
   for (const Node* s : b->children) {
     if (!alive_) {
       if (!reportedHere && reporting_ && warnings_) {
-        Diagnostic d;
-        d.phase = Phase::Semantic;
-        d.severity = Severity::Warning;
-        d.code = std::string(codes::UnreachableStatement);
-        d.range = s->range;
-        d.message = "this statement can never run: the code before it always leaves this block";
-        d.hint = "remove it, or move it before the 'break', 'continue' or endless loop";
+        Diagnostic d =
+            diagnostic(codes::UnreachableStatement, s->range,
+                       "this statement can never run: the code before it always leaves this block",
+                       "remove it, or move it before the 'break', 'continue' or endless loop",
+                       Severity::Warning);
         d.unnecessary = true;
         keep(std::move(d));
       }
@@ -471,13 +469,10 @@ void Analyzer::loop(const Node* s, size_t depth) {
     exits.push_back(std::move(d));
   }
   if (endless && done.breaks.empty() && reporting_ && warnings_) {
-    Diagnostic d;
-    d.phase = Phase::Semantic;
-    d.severity = Severity::Warning;
-    d.code = std::string(codes::EndlessLoop);
-    d.range = {s->range.begin, condition->range.end};
-    d.message = "'while True' has no 'break': the loop never ends and the robot never stops";
-    d.hint = "add a 'break' when the task is done, or loop while a condition holds";
+    Diagnostic d = diagnostic(
+        codes::EndlessLoop, {s->range.begin, condition->range.end},
+        "'while True' has no 'break': the loop never ends and the robot never stops",
+        "add a 'break' when the task is done, or loop while a condition holds", Severity::Warning);
     keep(std::move(d));
   }
   joinInto(headBase, exits, s);
@@ -996,14 +991,8 @@ Value Analyzer::binary(const Node* e, const Value& lhs, const Value& rhs) {
 
 Diagnostic Analyzer::diagnostic(std::string_view code, TextRange range, std::string message,
                                 std::string hint, Severity severity) const {
-  Diagnostic d;
-  d.phase = Phase::Semantic;
-  d.severity = severity;
-  d.code = std::string(code);
-  d.range = range;
-  d.message = std::move(message);
-  d.hint = std::move(hint);
-  return d;
+  return makeDiagnostic(Phase::Semantic, severity, code, range, std::move(message),
+                        std::move(hint));
 }
 
 void Analyzer::keep(Diagnostic d) {
@@ -1056,13 +1045,9 @@ SemanticModel Analyzer::run(const Node* program) {
     for (size_t v = 0; v < model_.variables.size(); ++v) {
       const VariableInfo& info = model_.variables[v];
       if (!readAnywhere_.count(info.name) && cleanlyDefined_[v] && !info.name.starts_with("_")) {
-        Diagnostic d;
-        d.phase = Phase::Semantic;
-        d.severity = Severity::Warning;
-        d.code = std::string(codes::UnusedVariable);
-        d.range = info.definitions.front();
-        d.message = "'" + std::string(info.name) + "' is assigned but never used";
-        d.hint = "remove the assignment, or use the variable";
+        Diagnostic d = diagnostic(codes::UnusedVariable, info.definitions.front(),
+                                  "'" + std::string(info.name) + "' is assigned but never used",
+                                  "remove the assignment, or use the variable", Severity::Warning);
         d.unnecessary = true;
         keep(std::move(d));
       }
@@ -1079,14 +1064,12 @@ SemanticModel Analyzer::run(const Node* program) {
           }
         }
         if (like) {
-          Diagnostic d;
-          d.phase = Phase::Semantic;
-          d.severity = Severity::Warning;
-          d.code = std::string(codes::LooksLikeCommand);
-          d.range = info.definitions.front();
-          d.message = "the variable '" + std::string(info.name) + "' looks like the command '" +
-                      like->name + "', but assigning it does not run the command";
-          d.hint = "to run the command write '" + like->example + "'; otherwise rename the variable";
+          Diagnostic d = diagnostic(
+              codes::LooksLikeCommand, info.definitions.front(),
+              "the variable '" + std::string(info.name) + "' looks like the command '" +
+                  like->name + "', but assigning it does not run the command",
+              "to run the command write '" + like->example + "'; otherwise rename the variable",
+              Severity::Warning);
           keep(std::move(d));
         }
       }

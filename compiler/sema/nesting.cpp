@@ -12,13 +12,8 @@ namespace {
 
 Diagnostic nestingError(std::string_view code, TextRange range, std::string message,
                         std::string hint) {
-  Diagnostic d;
-  d.phase = Phase::Semantic;
-  d.code = std::string(code);
-  d.range = range;
-  d.message = std::move(message);
-  d.hint = std::move(hint);
-  return d;
+  return makeDiagnostic(Phase::Semantic, Severity::Error, code, range, std::move(message),
+                        std::move(hint));
 }
 
 TextRange loopHeader(const Node* loop) {
