@@ -7,8 +7,8 @@ from that root alone
     the Neovim and Emacs runtime files (and the .vsix, when the build has made it);
   - the installed `rclc check` reports the LLM-written example's errors (exit 1, its codes) and
     passes the corrected one (exit 0); `rclc verify` runs through the installed part;
-  - the installed rcl-lsp answers an `initialize` request with its capabilities and name, and
-    shuts down cleanly;
+  - the installed rcl-lsp answers an `initialize` request with its capabilities and name, links
+    its diagnostics' codes to the packaged docs/diagnostics.md, and shuts down cleanly;
   - the installed bash completion completes subcommands, options and option values;
   - every man page renders without a warning (groff via man, when installed).
 Run: package_deb.py CPACK BUILD_DIR SOURCE_DIR CMAKE WITH_VSIX (1: build target rcl-package-vsix
@@ -137,6 +137,9 @@ def main():
         requests = (lsp_message({"jsonrpc": "2.0", "id": 1, "method": "initialize",
                                  "params": {"processId": None, "rootUri": None, "capabilities": {}}})
                     + lsp_message({"jsonrpc": "2.0", "method": "initialized", "params": {}})
+                    + lsp_message({"jsonrpc": "2.0", "method": "textDocument/didOpen", "params": {
+                        "textDocument": {"uri": "file:///tmp/x.rcl", "languageId": "rcl",
+                                         "version": 1, "text": "forward 1\n"}}})
                     + lsp_message({"jsonrpc": "2.0", "id": 2, "method": "shutdown"})
                     + lsp_message({"jsonrpc": "2.0", "method": "exit"}))
         p = subprocess.run([lsp], input=requests, capture_output=True, env=env, timeout=120)
@@ -150,6 +153,15 @@ def main():
         expect("textDocumentSync" in caps and "hoverProvider" in caps and "completionProvider" in caps,
                f"initialize answers the capabilities (sync, hover, completion): {sorted(caps)}")
         expect(any(m.get("id") == 2 and "result" in m for m in replies), "shutdown is answered")
+        # A diagnostic's code links to the packaged docs/diagnostics.md, not to the build's source
+        # tree (which a user of the package does not have).
+        published = [d for m in replies if m.get("method") == "textDocument/publishDiagnostics"
+                     for d in m["params"]["diagnostics"]]
+        hrefs = {d.get("codeDescription", {}).get("href", "") for d in published}
+        page = os.path.join(usr, "share/doc/rcl/diagnostics.md")
+        expect(os.path.isfile(page), "/usr/share/doc/rcl/diagnostics.md is packaged")
+        expect(bool(published) and all(h.startswith("file://" + page + "#") for h in hrefs),
+               f"diagnostic codes link to the packaged {page}: {sorted(hrefs)}")
 
         completion = os.path.join(usr, "share/bash-completion/completions/rclc")
 

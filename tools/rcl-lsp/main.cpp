@@ -3,17 +3,44 @@
 #include "cli/cli.h"
 #include "cli/log_level.h"
 #include "protocol/lsp_server.h"
+#include "server/uri.h"
 #include "transport/fd_stream.h"
 #include "transport/logger.h"
 #include "transport/stream_transport.h"
 
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <string>
+#include <system_error>
 
-#ifndef RCL_LSP_DOCS_URI
-#error "RCL_LSP_DOCS_URI is defined by tools/rcl-lsp/CMakeLists.txt"
+#if !defined(RCL_DIAGNOSTICS_DOCS_URI) || !defined(RCL_DOCS_FROM_BIN)
+#error "RCL_DIAGNOSTICS_DOCS_URI and RCL_DOCS_FROM_BIN are defined by tools/rcl-lsp/CMakeLists.txt"
 #endif
+
+namespace {
+
+/// Where diagnostics' codes link to: RCL_DIAGNOSTICS_DOCS_URI when the build names a place, else
+/// docs/diagnostics.md where the install (or the build tree, laid out alike) put it beside this
+/// executable. Empty when neither exists, so the server sends no link rather than a dead one.
+std::string defaultDocsUri() {
+  if (const std::string configured = RCL_DIAGNOSTICS_DOCS_URI; !configured.empty()) {
+    return configured;
+  }
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error) {
+    return {};
+  }
+  const std::filesystem::path page =
+      (self.parent_path() / RCL_DOCS_FROM_BIN / "diagnostics.md").lexically_normal();
+  if (!std::filesystem::is_regular_file(page, error)) {
+    return {};
+  }
+  return rcl::lsp::uriFromPath(page.string());
+}
+
+} // namespace
 
 int main(int argc, char** argv) {
   using namespace rcl::lsp;
@@ -53,6 +80,6 @@ int main(int argc, char** argv) {
   std::ostream out(&outBuffer);
   StreamTransport transport(in, out, log, transportOptions);
   ServerOptions options;
-  options.docsUri = RCL_LSP_DOCS_URI;
+  options.docsUri = defaultDocsUri();
   return runServer(transport, log, options);
 }
