@@ -3,7 +3,7 @@
 # and rclc.
 #
 # RCL_EDITOR_TESTS: AUTO registers the tests whose editor is installed and says which are not;
-# ON (the default under CI=true) registers every one, so an editor that .ci/install-deps.sh did
+# ON (the default when CI is set) registers every one, so an editor that .ci/install-deps.sh did
 # not install fails its test instead of vanishing; OFF registers none.
 set(RCL_EDITOR_TESTS AUTO CACHE STRING "Editor tests: AUTO, ON or OFF")
 set_property(CACHE RCL_EDITOR_TESTS PROPERTY STRINGS AUTO ON OFF)
@@ -47,7 +47,8 @@ if(NOT RCL_BUILD_TESTS OR RCL_EDITOR_TESTS STREQUAL "OFF")
 endif()
 
 set(required ${RCL_EDITOR_TESTS})
-if(required STREQUAL "AUTO" AND "$ENV{CI}" STREQUAL "true")
+# CI counts as set as .ci/test.sh counts it: any value but empty, "false" or "0".
+if(required STREQUAL "AUTO" AND NOT "$ENV{CI}" MATCHES "^(|false|0)$")
   set(required ON)
 endif()
 
@@ -55,7 +56,7 @@ endif()
 function(rcl_missing_editor_test name what)
   if(required STREQUAL "ON")
     add_test(NAME ${name} COMMAND ${RCL_BASH} -c
-             "echo '${name}: ${what} is missing: run .ci/install-deps.sh and reconfigure'; exit 1")
+             "echo '${name}: ${what} is missing: run .ci/install-deps.sh editors and reconfigure'; exit 1")
   else()
     message(STATUS "${name}: not registered, ${what} is missing (.ci/install-deps.sh installs it)")
   endif()
