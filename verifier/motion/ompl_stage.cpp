@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <mutex>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
@@ -25,15 +26,24 @@ bool free(const SweepResult& r) {
   return r.verdict == SweepResult::Verdict::Free;
 }
 
-/// OMPL logs to stdout by default, which is the language server's protocol stream; and seeds
-/// from the clock unless told otherwise. Both are set once, before any planner exists.
-void configureOmplOnce() {
+/// OMPL logs to stdout by default, which is the language server's protocol stream. Set once,
+/// before any planner exists.
+void silenceOmplOnce() {
   static std::once_flag once;
-  std::call_once(once, [] {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    ompl::RNG::setSeed(20261214);
-  });
+  std::call_once(once, [] { ompl::msg::setLogLevel(ompl::msg::LOG_NONE); });
 }
+
+/// OMPL seeds every planner's and sampler's generator from one process-wide sequence, so a
+/// call's answer would depend on how many generators earlier calls made, in any thread (rclc
+/// eval verifies programs in parallel; the language server verifies again and again). Each call
+/// restarts that sequence under this lock instead, so the same question gets the same answer
+/// whatever ran before it. The calls are rare (narrow passages only) and poll cancellation, so
+/// serializing them costs little.
+std::mutex& omplSeedLock() {
+  static std::mutex lock;
+  return lock;
+}
+constexpr std::uint_fast32_t kOmplSeed = 20261214;
 
 /// The map's extent in the map frame (the grid may be rotated by its origin's yaw).
 void mapBounds(const OccupancyGrid& map, double& minX, double& maxX, double& minY, double& maxY) {
@@ -61,7 +71,9 @@ std::optional<std::vector<Pose2D>> omplSe2Path(const OccupancyGrid& map, const F
                                                const OmplClearance& fields, Pose2D start,
                                                Pose2D goal, unsigned iterations,
                                                const std::stop_token& stop) {
-  configureOmplOnce();
+  silenceOmplOnce();
+  const std::lock_guard seeded(omplSeedLock());
+  ompl::RNG::setSeed(kOmplSeed);
   auto space = std::make_shared<ob::SE2StateSpace>();
   double minX, maxX, minY, maxY;
   mapBounds(map, minX, maxX, minY, maxY);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <gtest/gtest.h>
 #include <numbers>
+#include <thread>
 
 namespace rcl::verifier::test {
 namespace {
@@ -67,6 +68,27 @@ TEST(PlanPath, DoorwayNarrowerThanTheFootprintIsUnreachable) {
   EXPECT_LT(plan.nearestReachable->x, 3.9);
   EXPECT_GT(plan.nearestReachable->x, 3.2); // up against the wall, near the doorway
   EXPECT_EQ(checkPose(map, kRobot, *plan.nearestReachable).verdict, SweepResult::Verdict::Free);
+}
+
+TEST(PlanPath, TheNarrowPassageStageAnswersTheSameWhateverRanBefore) {
+  // OMPL's generators are seeded from one process-wide sequence; rclc eval plans in parallel
+  // threads and the language server plans again and again, so a plan must not depend on how many
+  // OMPL calls came before it, in this thread or another.
+  const OccupancyGrid map = twoRooms(1.7, 2.3); // 0.6 m: OMPL's stage finds the way
+  const auto first = planPath(map, kRobot, kStart, kGoal);
+  ASSERT_EQ(first.verdict, V::Reachable) << first.reason;
+  ASSERT_EQ(first.method.rfind("OMPL SE2", 0), 0u) << first.method;
+  const OccupancyGrid other = twoRooms(1.725, 2.275);
+  std::thread elsewhere([&] { planPath(other, kRobot, {2, 1.5, 0.7}, {6, 2.5, -0.3}); });
+  elsewhere.join();
+  planPath(other, kRobot, kStart, kGoal);
+  const auto again = planPath(map, kRobot, kStart, kGoal);
+  ASSERT_EQ(again.path.size(), first.path.size());
+  for (std::size_t i = 0; i < first.path.size(); ++i) {
+    EXPECT_EQ(again.path[i].x, first.path[i].x) << i;
+    EXPECT_EQ(again.path[i].y, first.path[i].y) << i;
+    EXPECT_EQ(again.path[i].yaw, first.path[i].yaw) << i;
+  }
 }
 
 TEST(PlanPath, DoorwayBetweenInscribedAndCircumscribedNeedsTheRightYaw) {
