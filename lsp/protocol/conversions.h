@@ -34,8 +34,7 @@ Json diagnosticJson(const Snapshot& snapshot, const Diagnostic& diagnostic,
 /// Every diagnostic of the snapshot, plus one S099 info when the cap dropped some, plus
 /// `runtime` (the last rcl.runtimeVerify's, when still valid for this version).
 Json diagnosticsJson(const Snapshot& snapshot, PositionEncoding encoding,
-                     const std::string& docsUri,
-                     const std::vector<Diagnostic>* runtime = nullptr);
+                     const std::string& docsUri, const std::vector<Diagnostic>* runtime = nullptr);
 
 /// {"changes": {uri: [TextEdit...]}} replacing each range with its text.
 Json workspaceEdit(const std::string& uri, const SourceText& source,

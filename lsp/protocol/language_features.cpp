@@ -231,14 +231,26 @@ Json handleInlayHint(ServerState& state, const Json& params) {
 } // namespace
 
 void addLanguageFeatureHandlers(HandlerTable& table) {
+  table.capabilities["hoverProvider"] = true;
   table.requests["textDocument/hover"] = handleHover;
+  // '"': object names after approach/grasp/get_objects.
+  table.capabilities["completionProvider"] = {{"triggerCharacters", Json::array({"\""})},
+                                              {"resolveProvider", false}};
   table.requests["textDocument/completion"] = handleCompletion;
+  table.capabilities["signatureHelpProvider"] = {
+      {"triggerCharacters", Json::array({" ", "(", ","})},
+      {"retriggerCharacters", Json::array({","})}};
   table.requests["textDocument/signatureHelp"] = handleSignatureHelp;
+  table.capabilities["definitionProvider"] = true;
   table.requests["textDocument/definition"] = handleDefinition;
+  table.capabilities["referencesProvider"] = true;
   table.requests["textDocument/references"] = handleReferences;
+  table.capabilities["renameProvider"] = {{"prepareProvider", true}};
   table.requests["textDocument/prepareRename"] = handlePrepareRename;
   table.requests["textDocument/rename"] = handleRename;
+  table.capabilities["codeActionProvider"] = {{"codeActionKinds", Json::array({"quickfix"})}};
   table.requests["textDocument/codeAction"] = handleCodeAction;
+  table.capabilities["inlayHintProvider"] = true;
   table.requests["textDocument/inlayHint"] = handleInlayHint;
 }
 

@@ -75,8 +75,8 @@ struct LspServer::Impl {
   };
   std::deque<Job> lane;
   std::condition_variable_any laneWake;
-  std::jthread laneThread; // started with the first job
-  std::optional<Json> handling; // the request the worker is handling now
+  std::jthread laneThread;        // started with the first job
+  std::optional<Json> handling;   // the request the worker is handling now
   bool handlingCancelled = false; // ... and the client cancelled it meanwhile
   bool exited = false;
   int exitStatus = 1;
@@ -353,7 +353,7 @@ struct LspServer::Impl {
     try {
       Json result;
       if (method == "initialize") {
-        result = initialize(state, message.params);
+        result = initialize(state, message.params, handlers.capabilities);
         lifecycle = Lifecycle::Running;
       } else if (method == "shutdown") {
         settleBackground(false);
@@ -452,8 +452,7 @@ bool LspServer::onNotify(std::string_view method, Json params) {
 }
 
 bool LspServer::onCall(std::string_view method, Json params, Json id) {
-  impl_->enqueue(
-      {Message::Kind::Call, std::string(method), std::move(params), std::move(id), {}});
+  impl_->enqueue({Message::Kind::Call, std::string(method), std::move(params), std::move(id), {}});
   return true;
 }
 

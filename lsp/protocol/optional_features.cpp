@@ -1,13 +1,12 @@
 #include "protocol/optional_features.h"
 
-#include "protocol/conversions.h"
-
-#include <nlohmann/json.hpp>
-
-#include "format/formatter.h"
 #include "analysis/folding.h"
 #include "analysis/semantic_tokens.h"
 #include "analysis/symbols.h"
+#include "format/formatter.h"
+#include "protocol/conversions.h"
+
+#include <nlohmann/json.hpp>
 
 namespace rcl::lsp {
 
@@ -140,8 +139,9 @@ Json documentSymbol(ServerState& state, const Json& params) {
 
 } // namespace
 
-void addOptionalCapabilities(Json& capabilities) {
-  capabilities["documentFormattingProvider"] = true;
+void addOptionalFeatureHandlers(HandlerTable& table) {
+  table.capabilities["documentFormattingProvider"] = true;
+  table.requests["textDocument/formatting"] = formatting;
   Json types = Json::array();
   for (std::string_view name : semanticTokenTypeNames()) {
     types.push_back(std::string(name));
@@ -150,19 +150,15 @@ void addOptionalCapabilities(Json& capabilities) {
   for (std::string_view name : semanticTokenModifierNames()) {
     modifiers.push_back(std::string(name));
   }
-  capabilities["semanticTokensProvider"] = {
+  table.capabilities["semanticTokensProvider"] = {
       {"legend", {{"tokenTypes", std::move(types)}, {"tokenModifiers", std::move(modifiers)}}},
       {"full", {{"delta", true}}},
       {"range", false}};
-  capabilities["foldingRangeProvider"] = true;
-  capabilities["documentSymbolProvider"] = true;
-}
-
-void addOptionalFeatureHandlers(HandlerTable& table) {
-  table.requests["textDocument/formatting"] = formatting;
   table.requests["textDocument/semanticTokens/full"] = semanticTokensFull;
   table.requests["textDocument/semanticTokens/full/delta"] = semanticTokensDelta;
+  table.capabilities["foldingRangeProvider"] = true;
   table.requests["textDocument/foldingRange"] = foldingRange;
+  table.capabilities["documentSymbolProvider"] = true;
   table.requests["textDocument/documentSymbol"] = documentSymbol;
 }
 

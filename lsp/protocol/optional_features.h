@@ -7,7 +7,6 @@
 
 namespace rcl::lsp {
 
-void addOptionalCapabilities(Json& capabilities);
 void addOptionalFeatureHandlers(HandlerTable& table);
 
 } // namespace rcl::lsp

@@ -12,6 +12,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <stop_token>
 #include <string>
@@ -110,15 +111,20 @@ using NotificationHandler = std::function<void(ServerState&, const Json& params)
 struct HandlerTable {
   std::map<std::string, RequestHandler, std::less<>> requests;
   std::map<std::string, NotificationHandler, std::less<>> notifications;
+  /// The ServerCapabilities initialize answers. Whoever adds a feature's handler declares its
+  /// capability in the same place, so a feature is never advertised without its handler or
+  /// handled without being advertised.
+  Json capabilities = Json::object();
 };
 
-// Each file of the protocol layer adds its methods.
+// Each file of the protocol layer adds its methods and the capabilities that announce them.
 void addTextSyncHandlers(HandlerTable& table);
 void addLanguageFeatureHandlers(HandlerTable& table);
 void addWorkspaceHandlers(HandlerTable& table);
 
-/// initialize: reads the client's capabilities and options into `state`, returns the result.
-Json initialize(ServerState& state, const Json& params);
+/// initialize: reads the client's capabilities and options into `state`, returns the result
+/// with the server's `capabilities` (HandlerTable::capabilities).
+Json initialize(ServerState& state, const Json& params, const Json& capabilities);
 /// Reads rcl settings (an object, or one with an "rcl" member) into `state` and recompiles.
 void applySettings(ServerState& state, const Json& settings);
 /// Publishes the current diagnostics of `uri` with its version; to a client that pulls them,

@@ -135,10 +135,15 @@ Json pullDiagnostics(ServerState& state, const Json& params) {
 } // namespace
 
 void addTextSyncHandlers(HandlerTable& table) {
+  // Incremental changes (2); didSave without the text: the server has it already.
+  table.capabilities["textDocumentSync"] = {
+      {"openClose", true}, {"change", 2}, {"save", {{"includeText", false}}}};
   table.notifications["textDocument/didOpen"] = didOpen;
   table.notifications["textDocument/didChange"] = didChange;
   table.notifications["textDocument/didClose"] = didClose;
   table.notifications["textDocument/didSave"] = [](ServerState&, const Json&) {};
+  table.capabilities["diagnosticProvider"] = {
+      {"identifier", "rcl"}, {"interFileDependencies", false}, {"workspaceDiagnostics", false}};
   table.requests["textDocument/diagnostic"] = pullDiagnostics;
 }
 

@@ -90,33 +90,6 @@ void readClientCapabilities(ServerState& state, const Json& capabilities) {
       flag(capabilities, {"workspace", "diagnostics", "refreshSupport"}, false);
 }
 
-Json capabilities() {
-  Json commands = Json::array();
-  for (const WorkspaceCommand& command : workspaceCommands()) {
-    commands.push_back(command.name);
-  }
-  Json caps = {
-      {"textDocumentSync",
-       {{"openClose", true}, {"change", 2}, {"save", {{"includeText", false}}}}},
-      {"hoverProvider", true},
-      {"completionProvider",
-       {{"triggerCharacters", Json::array({"\""})}, {"resolveProvider", false}}},
-      {"signatureHelpProvider",
-       {{"triggerCharacters", Json::array({" ", "(", ","})},
-        {"retriggerCharacters", Json::array({","})}}},
-      {"definitionProvider", true},
-      {"referencesProvider", true},
-      {"renameProvider", {{"prepareProvider", true}}},
-      {"codeActionProvider", {{"codeActionKinds", Json::array({"quickfix"})}}},
-      {"inlayHintProvider", true},
-      {"diagnosticProvider",
-       {{"identifier", "rcl"}, {"interFileDependencies", false}, {"workspaceDiagnostics", false}}},
-      {"executeCommandProvider", {{"commands", std::move(commands)}, {"workDoneProgress", true}}},
-  };
-  addOptionalCapabilities(caps);
-  return caps;
-}
-
 /// A command's reply: its JSON value as it is, or its text as a string.
 Json resultOf(CommandOutput& output) {
   return output.json ? Json(*output.json) : Json(std::move(output.text));
@@ -247,7 +220,7 @@ void applySettings(ServerState& state, const Json& value) {
   diagnosticsChanged(state);
 }
 
-Json initialize(ServerState& state, const Json& params) {
+Json initialize(ServerState& state, const Json& params, const Json& capabilities) {
   if (!params.is_object()) {
     throw ProtocolError(ErrorCode::InvalidParams, "initialize takes an InitializeParams object");
   }
@@ -256,7 +229,7 @@ Json initialize(ServerState& state, const Json& params) {
   if (params.contains("initializationOptions")) {
     applySettings(state, params["initializationOptions"]);
   }
-  Json caps = capabilities();
+  Json caps = capabilities;
   caps["positionEncoding"] = state.encoding == PositionEncoding::Utf8 ? "utf-8" : "utf-16";
   state.log.info(std::string("initialized; positions in ") +
                  (state.encoding == PositionEncoding::Utf8 ? "utf-8" : "utf-16"));
@@ -265,6 +238,12 @@ Json initialize(ServerState& state, const Json& params) {
 }
 
 void addWorkspaceHandlers(HandlerTable& table) {
+  Json commands = Json::array();
+  for (const WorkspaceCommand& command : workspaceCommands()) {
+    commands.push_back(command.name);
+  }
+  table.capabilities["executeCommandProvider"] = {{"commands", std::move(commands)},
+                                                  {"workDoneProgress", true}};
   table.requests["workspace/executeCommand"] = executeCommand;
   table.notifications["workspace/didChangeConfiguration"] = didChangeConfiguration;
   addOptionalFeatureHandlers(table);
