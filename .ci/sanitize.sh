@@ -7,17 +7,19 @@
 # (-fno-sanitize-recover=all, halt_on_error). Set RCL_SANITIZE_ONLY=asan or tsan to run one.
 #
 # RCL_SANITIZE_ONLY=quick is the short pass the README's test command runs outside CI: the same
-# `asan` preset and build directory, but only the compiler's unit-test binaries (lexer, parser,
-# analysis, CFG, diagnostics, formatter, code generation, grammar tool, prompt), which link the
-# compiler alone and run in seconds. The full pass later reuses its objects.
+# `asan` preset and build directory, but only the compiler's unit-test binaries (source text,
+# support helpers, Python semantics, lexer, parser, analysis, CFG, diagnostics, formatter, code
+# generation, grammar tool, prompt), which link the compiler alone and run in seconds. The full
+# pass later reuses its objects.
 # The sanitizer presets build at -O1 -g1 (CMakePresets.json, sanitizer-base): the usual level for
 # ASan, line tables for its stack traces, and a build CI can afford beside the plain one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$PWD}"
 ONLY="${RCL_SANITIZE_ONLY:-}"
-QUICK_TARGETS=(rcl-lexer-tests rcl-parser-tests rcl-sema-tests rcl-cfg-tests rcl_diagnostics_tests
-  rcl-format-tests rcl-codegen-tests rcl-grammar-tests rcl-prompt-tests)
+QUICK_TARGETS=(rcl_source_tests rcl-support-tests rcl-values-tests rcl-lexer-tests rcl-parser-tests
+  rcl-sema-tests rcl-cfg-tests rcl_diagnostics_tests rcl-format-tests rcl-codegen-tests
+  rcl-grammar-tests rcl-prompt-tests)
 
 if [ "$ONLY" = quick ]; then
   cmake --preset asan >/dev/null
