@@ -98,9 +98,10 @@ private:
     }
     return e;
   }
-  static Evaluation fail(const Node* node, std::string message) {
+  static Evaluation fail(const Node* node, std::string message,
+                         std::optional<python::Error> raises = std::nullopt) {
     Evaluation e;
-    e.error = EvaluationError{node->range, std::move(message), {}};
+    e.error = EvaluationError{node->range, std::move(message), {}, raises};
     return e;
   }
 
@@ -160,9 +161,10 @@ private:
     }
     python::Outcome result = python::unary(node->op, operand.value.view());
     if (result.failed()) {
-      return fail(node, "'" + std::string(toString(node->op)) +
-                            "' needs a number, but the value is " + kindName(operand.value) + " (" +
-                            operand.value.describe() + ")");
+      return fail(node,
+                  "'" + std::string(toString(node->op)) + "' needs a number, but the value is " +
+                      kindName(operand.value) + " (" + operand.value.describe() + ")",
+                  result.error);
     }
     return known(valueOf(std::move(result), operand.value, operand.value));
   }
@@ -195,15 +197,21 @@ private:
     switch (result.error) {
     case python::Error::DivisionByZero:
       return fail(node,
-                  "division by zero: the right operand of '" + op + "' is 0 when the robot runs");
+                  "division by zero: the right operand of '" + op + "' is 0 when the robot runs",
+                  result.error);
     case python::Error::SubstringType:
-      return fail(node, "'" + op + "' on a string needs a string on the left, not " + kindName(a));
+      return fail(node, "'" + op + "' on a string needs a string on the left, not " + kindName(a),
+                  result.error);
     case python::Error::ContainerType:
-      return fail(node, "'" + op + "' needs a list or a string on the right, but the value is " +
-                            kindName(b) + " (" + b.describe() + ")");
+      return fail(node,
+                  "'" + op + "' needs a list or a string on the right, but the value is " +
+                      kindName(b) + " (" + b.describe() + ")",
+                  result.error);
     default:
-      return fail(node, "'" + op + "' cannot combine " + kindName(a) + " (" + a.describe() +
-                            ") and " + kindName(b) + " (" + b.describe() + ")");
+      return fail(node,
+                  "'" + op + "' cannot combine " + kindName(a) + " (" + a.describe() + ") and " +
+                      kindName(b) + " (" + b.describe() + ")",
+                  result.error);
     }
   }
 
@@ -256,21 +264,25 @@ private:
     }
     switch (result.error) {
     case python::Error::IndexType:
-      return fail(node, "an index must be a number, not " + kindName(at.value));
+      return fail(node, "an index must be a number, not " + kindName(at.value), result.error);
     case python::Error::IndexNotFinite:
-      return fail(node, "index " + formatNumber(at.value.asNumber()) +
-                            " is not a whole number Python can use: int() of it fails when the "
-                            "robot runs");
-    case python::Error::NotSubscriptable:
       return fail(node,
-                  "only a string, list, tuple or position can be indexed, not " + kindName(b));
+                  "index " + formatNumber(at.value.asNumber()) +
+                      " is not a whole number Python can use: int() of it fails when the robot "
+                      "runs",
+                  result.error);
+    case python::Error::NotSubscriptable:
+      return fail(node, "only a string, list, tuple or position can be indexed, not " + kindName(b),
+                  result.error);
     default: {
       // int() truncates toward zero; a negative index counts from the end, as in Python.
       const double raw = at.value.isString() ? python::parseInt(at.value.asString()).value_or(0)
                                              : *python::truncateToInt(at.value.asNumber());
       const size_t size = b.isString() ? python::codePointCount(b.asString()) : b.elements().size();
-      return fail(node, "index " + formatNumber(raw) + " is out of range: " + b.describe() +
-                            " has " + std::to_string(size) + " element" + (size == 1 ? "" : "s"));
+      return fail(node,
+                  "index " + formatNumber(raw) + " is out of range: " + b.describe() + " has " +
+                      std::to_string(size) + " element" + (size == 1 ? "" : "s"),
+                  result.error);
     }
     }
   }

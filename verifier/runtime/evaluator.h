@@ -12,6 +12,7 @@
 #include "grammar/command_table.h"
 #include "parser/ast.h"
 #include "runtime/runtime_value.h"
+#include "values/python_ops.h"
 #include "world/world.h"
 
 #include <map>
@@ -43,6 +44,9 @@ struct EvaluationError {
   TextRange range;
   std::string message;
   std::string hint; // empty: the usual R012 hint (check the value before using it)
+  /// What the generated Python raises here, by cause; empty when the error is the verifier's
+  /// own limit (nesting depth, value size) or RCL's rule rather than a Python exception.
+  std::optional<python::Error> raises;
 };
 
 struct Evaluation {

@@ -13,7 +13,7 @@ std::string_view toString(VerificationStatus status) {
 
 std::string_view toString(Suspension::Reason reason) {
   static constexpr std::string_view kNames[] = {"needs-value", "explore", "step-limit",
-                                                 "undecided"};
+                                                "undecided"};
   return enumName<Suspension::Reason::Undecided>(reason, kNames);
 }
 
@@ -162,7 +162,8 @@ VerificationResult RuntimeVerifier::walk(RuntimeData data) {
               EvaluationError{statement->child(1)->range,
                               "'for' needs a list to go through, but the value is " +
                                   list.value.describe(),
-                              {}},
+                              {},
+                              std::nullopt},
               d));
           stop(VerificationStatus::Error);
           return result;

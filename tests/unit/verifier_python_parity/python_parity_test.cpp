@@ -447,10 +447,11 @@ struct Case {
   Expr expr;
   bool illTyped = false;
   std::unique_ptr<Compilation> compilation;
-  std::vector<std::string> semanticErrors; // "M008: message"
-  std::string sema;                        // sema's folded constant, canonical, or empty
-  std::string verifier;                    // canonical, or "error: message"
-  std::string python;                      // from run_modules.py
+  std::vector<std::string> semanticErrors;     // "M008: message"
+  std::string sema;                            // sema's folded constant, canonical, or empty
+  std::string verifier;                        // canonical, or "error: message"
+  std::optional<python::Error> verifierRaises; // when the verifier reports an error
+  std::string python;                          // from run_modules.py
 };
 
 void analyse(Case& c) {
@@ -474,6 +475,34 @@ void analyse(Case& c) {
       evaluate(unit.program()->child(0)->child(1), evaluationContext(unit, RuntimeData{}));
   ASSERT_FALSE(!e.error && !e.value.isKnown()) << "unknown value for " << text;
   c.verifier = e.error ? "error: " + e.error->message : canonical(e.value);
+  if (e.error) {
+    c.verifierRaises = e.error->raises;
+  }
+}
+
+/// Whether CPython's exception (run_modules.py's "error:<type>") is the one the shared model
+/// says the generated Python raises for this cause.
+bool sameException(const std::string& raised, std::optional<python::Error> cause) {
+  if (!cause) {
+    return false; // the verifier's own limit: the generator stays inside them
+  }
+  const std::string type = raised.substr(raised.find(':') + 1);
+  switch (*cause) {
+  case python::Error::DivisionByZero:
+    return type == "ZeroDivisionError";
+  case python::Error::IndexOutOfRange:
+    return type == "IndexError";
+  case python::Error::IndexType: // int() of a list (TypeError) or of "abc" (ValueError)
+    return type == "TypeError" || type == "ValueError";
+  case python::Error::IndexNotFinite: // int() of NaN (ValueError) or of inf (OverflowError)
+    return type == "ValueError" || type == "OverflowError";
+  case python::Error::OperandTypes:
+  case python::Error::NotSubscriptable:
+  case python::Error::ContainerType:
+  case python::Error::SubstringType:
+    return type == "TypeError";
+  }
+  return false;
 }
 
 std::string describe(const Case& c) {
@@ -540,6 +569,8 @@ TEST(PythonParity, TenThousandGeneratedExpressionsAgreeWithCPython) {
     pythonErrors += raises ? 1 : 0;
     if (raises != c.verifier.starts_with("error:") || (!raises && c.python != c.verifier)) {
       fail("the verifier's evaluator and CPython disagree", c);
+    } else if (raises && !sameException(c.python, c.verifierRaises)) {
+      fail("the verifier and CPython raise different exceptions", c);
     }
     // Sema reports a constant division by zero or index out of range wherever it is written,
     // also in an operand `and` / `or` never evaluates: hold it to Python only without them.
