@@ -109,7 +109,7 @@ CommandDescription describeCommand(const ExampleCommands& with, const CommandInf
   if (!c.prerequisites.empty()) {
     d.prerequisites = {{"Needs ", false}};
     appendNames(d.prerequisites, c.prerequisites);
-    d.prerequisites.push_back({" earlier in the program.", false});
+    d.prerequisites.push_back({" earlier on every path to it.", false});
   }
   d.example = c.example;
   return d;

@@ -35,7 +35,7 @@ struct CommandDescription {
   /// A pose command's other form: "Instead of 3 numbers you may give one value that holds
   /// them: a tuple like (1.0, 4.0, 90) or a position from get_position." Empty otherwise.
   Sentence oneValue;
-  Sentence prerequisites; // "Needs slam earlier in the program."; empty when none
+  Sentence prerequisites; // "Needs slam earlier on every path to it."; empty when none
   std::string example;    // the table's example, as written there
 };
 

@@ -172,7 +172,7 @@ async function main() {
     textDocument: {uri}, position: positionAt(text, gotoOffset + 1)});
   assert.strictEqual(hover.contents.kind, 'markdown');
   assert(hover.contents.value.includes('goto x, y, yaw'), hover.contents.value);
-  assert(hover.contents.value.includes('Needs `slam` earlier in the program.'), hover.contents.value);
+  assert(hover.contents.value.includes('Needs `slam` earlier on every path to it.'), hover.contents.value);
   const objsHover = await connection.sendRequest(lsp.HoverRequest.type, {
     textDocument: {uri}, position: positionAt(text, text.indexOf('objs:') + 1)});
   assert(objsHover.contents.value.includes('objs: list'), objsHover.contents.value);

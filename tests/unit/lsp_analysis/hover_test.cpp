@@ -22,7 +22,7 @@ TEST(Hover, ACommandShowsItsSignatureArgumentsRangesAndPrerequisite) {
   EXPECT_THAT(info->text, HasSubstr("```rcl\ngoto x, y, yaw\n```"));
   EXPECT_THAT(info->text, HasSubstr("`-360 <= yaw <= 360`"));
   EXPECT_THAT(info->text, HasSubstr("in degrees"));
-  EXPECT_THAT(info->text, HasSubstr("Needs `slam` earlier in the program."));
+  EXPECT_THAT(info->text, HasSubstr("Needs `slam` earlier on every path to it."));
 }
 
 TEST(Hover, APerceptionCallShowsWhatItReturns) {

@@ -26,7 +26,7 @@ TEST(PromptProfile, ExtraCommandsAppear) {
     EXPECT_FALSE(entryOf(prompt, *table.find(name)).empty()) << name;
   }
   EXPECT_NE(prompt.find("### dock (no arguments)\nDrive onto the charging dock.\nNeeds slam "
-                        "earlier in the program.\n```rcl\nslam;\ndock;\n```\n"),
+                        "earlier on every path to it.\n```rcl\nslam;\ndock;\n```\n"),
             std::string::npos)
       << entryOf(prompt, *table.find("dock"));
   EXPECT_NE(prompt.find("### read_label(object) (1 argument, in parentheses): gives a string\n"),
