@@ -67,14 +67,20 @@ enum NodeFlags : uint8_t {
   NodeParenthesized = 1 << 2,
 };
 
+/// 48 bytes: a 100k-line program has about half a million of them, and they were the largest
+/// part of `rclc check`'s memory at 56. `number` and `text` share their bytes because no node
+/// has both: read `number` only on Number and Bool nodes, `text` only on Name and String nodes
+/// (every other node reads as an empty text).
 struct Node {
   NodeKind kind = NodeKind::Error;
   Op op = Op::None;
   uint8_t flags = 0;
   uint16_t command = 0; // Command / Query: index into the CommandTable
   TextRange range;
-  double number = 0;    // Number; Bool: 0 or 1
-  std::string_view text; // Name: the identifier; String: the decoded value
+  union {
+    std::string_view text{}; // Name: the identifier; String: the decoded value
+    double number;           // Number; Bool: 0 or 1
+  };
   std::span<Node*> children;
 
   bool hasError() const { return (flags & NodeHasError) != 0; }
@@ -82,6 +88,7 @@ struct Node {
   bool isStatement() const { return kind <= NodeKind::For; }
   Node* child(size_t i) const { return i < children.size() ? children[i] : nullptr; }
 };
+static_assert(sizeof(Node) <= 48, "a Node grew: see the comment above it");
 
 /// Owns the nodes of one parse. Move-only; node pointers stay valid while it lives.
 class SyntaxTree {
