@@ -157,6 +157,36 @@ Node* TreeBuilder::build(BuildAction action, std::span<const ParseValue> values,
        action == BuildAction::Compare || action == BuildAction::Postfix)) {
     return values.front().node;
   }
+  // Leaves, the most frequent nodes after the operands passed up, are one token's node: they
+  // need neither the span's nodes below nor the compound actions' switch.
+  if (action == BuildAction::Number || action == BuildAction::String ||
+      action == BuildAction::Bool || action == BuildAction::Name) {
+    if (values.empty() || values.front().node) {
+      return errorNode(fallback);
+    }
+    const Token& t = tokens_[values.front().token];
+    const std::string_view text = source_.slice(t.range);
+    Node* leaf = tree_.newNode(action == BuildAction::Number   ? NodeKind::Number
+                               : action == BuildAction::String ? NodeKind::String
+                               : action == BuildAction::Bool   ? NodeKind::Bool
+                                                               : NodeKind::Name,
+                               t.range);
+    if (action == BuildAction::Number) {
+      const std::optional<double> plain = plainNumberValue(text);
+      leaf->number = plain ? *plain : numberValue(text);
+    } else if (action == BuildAction::String) {
+      const std::optional<std::string_view> plain = plainStringValue(text);
+      leaf->text = plain ? *plain : tree_.keep(stringValue(text));
+    } else if (action == BuildAction::Bool) {
+      leaf->number = t.kind == TokenKind::True ? 1 : 0;
+    } else {
+      leaf->text = text;
+    }
+    if (hadError || carriesError(values)) {
+      leaf->flags |= NodeHasError;
+    }
+    return leaf;
+  }
   // Nodes of the span in order; most actions only need these. The buffer is reused: builders
   // never nest.
   std::vector<Node*>& nodes = scratch_;
@@ -293,30 +323,8 @@ Node* TreeBuilder::build(BuildAction action, std::span<const ParseValue> values,
   case BuildAction::Number:
   case BuildAction::String:
   case BuildAction::Bool:
-  case BuildAction::Name: {
-    if (values.empty() || values.front().node) {
-      return errorNode(fallback);
-    }
-    const Token& t = tokens_[values.front().token];
-    const std::string_view text = source_.slice(t.range);
-    out = tree_.newNode(action == BuildAction::Number   ? NodeKind::Number
-                        : action == BuildAction::String ? NodeKind::String
-                        : action == BuildAction::Bool   ? NodeKind::Bool
-                                                        : NodeKind::Name,
-                        t.range);
-    if (action == BuildAction::Number) {
-      const std::optional<double> plain = plainNumberValue(text);
-      out->number = plain ? *plain : numberValue(text);
-    } else if (action == BuildAction::String) {
-      const std::optional<std::string_view> plain = plainStringValue(text);
-      out->text = plain ? *plain : tree_.keep(stringValue(text));
-    } else if (action == BuildAction::Bool) {
-      out->number = t.kind == TokenKind::True ? 1 : 0;
-    } else {
-      out->text = text;
-    }
-    break;
-  }
+  case BuildAction::Name:
+    return errorNode(fallback); // not reached: the leaves are built above
   case BuildAction::Paren:
     out = buildParen(values, fallback);
     break;

@@ -141,7 +141,7 @@ Value Analyzer::binary(const Node* e, const Value& lhs, const Value& rhs) {
   const Type& a = lhs.type;
   const Type& b = rhs.type;
   const bool unknown = a.isUnknown() || b.isUnknown();
-  const std::string op(toString(e->op));
+  const std::string_view op = toString(e->op); // only messages use it: no string per operator
   auto mismatch = [&](const std::string& message, const std::string& hint) {
     if (reporting_ && !out.poisoned) {
       report(codes::OperandType, e->range, message, hint);
@@ -202,8 +202,9 @@ Value Analyzer::binary(const Node* e, const Value& lhs, const Value& rhs) {
   case Op::Div:
   case Op::Mod: {
     if (!unknown && !numbers) {
-      return mismatch(
-          "'" + op + "' needs two numbers, got " + a.describe() + " and " + b.describe(), "");
+      return mismatch("'" + std::string(op) + "' needs two numbers, got " + a.describe() + " and " +
+                          b.describe(),
+                      "");
     }
     out.type = Type::of(ValueType::Number);
     // Python raises whatever the dividend is, so a known divisor is enough.
@@ -227,8 +228,8 @@ Value Analyzer::binary(const Node* e, const Value& lhs, const Value& rhs) {
   case Op::Gt:
   case Op::Ge:
     if (!unknown && !numbers) {
-      return mismatch("'" + op + "' compares two numbers, got " + a.describe() + " and " +
-                          b.describe(),
+      return mismatch("'" + std::string(op) + "' compares two numbers, got " + a.describe() +
+                          " and " + b.describe(),
                       compareHint(e, a, b));
     }
     out.type = Type::of(ValueType::Bool);
@@ -247,11 +248,12 @@ Value Analyzer::binary(const Node* e, const Value& lhs, const Value& rhs) {
   case Op::NotIn:
     out.type = Type::of(ValueType::Bool);
     if (!b.isUnknown() && b.kind != ValueType::List && b.kind != ValueType::String) {
-      return mismatch("'" + op + "' needs a list or a string on its right, got " + b.describe(),
+      return mismatch("'" + std::string(op) + "' needs a list or a string on its right, got " +
+                          b.describe(),
                       "look in a list, e.g. 'objs = get_objects;' then 'if \"cup\" in objs:'");
     }
     if (!a.isUnknown() && a.kind != ValueType::String) {
-      return mismatch("'" + op + "' looks for a string, got " + a.describe(),
+      return mismatch("'" + std::string(op) + "' looks for a string, got " + a.describe(),
                       "write the name in quotes, e.g. 'if \"cup\" in objs:'");
     }
     if (const auto l = constant(lhs), r = constant(rhs); l && r) {
