@@ -1,6 +1,8 @@
 #include "diagnostics/render_text.h"
 
 #include "diagnostics/render.h"
+#include "source/code_points.h"
+#include "support/trim.h"
 
 #include <algorithm>
 #include <optional>
@@ -56,16 +58,6 @@ uint32_t stepBack(std::string_view text, uint32_t lower, uint32_t pos) {
     }
   }
   return pos - 1;
-}
-
-/// Byte length of the first `maxCodePoints` code points of `text` (invalid bytes count one).
-size_t prefixBytes(std::string_view text, uint32_t maxCodePoints) {
-  size_t i = 0;
-  for (uint32_t n = 0; n < maxCodePoints && i < text.size(); ++n) {
-    const uint32_t length = utf8SequenceLength(text, i);
-    i += length == 0 ? 1 : length;
-  }
-  return i;
 }
 
 bool isBlank(char c) {
@@ -157,7 +149,7 @@ std::string fragmentOf(const SourceText& source, TextRange range) {
 
   if (range.begin < visibleEnd) {
     const std::string_view visible = text.substr(range.begin, visibleEnd - range.begin);
-    const size_t kept = prefixBytes(visible, kMaxFragmentCodePoints);
+    const size_t kept = codePointOffset(visible, kMaxFragmentCodePoints);
     const bool spansLines = range.end > lineEnd && source.lineOf(range.end - 1) != line0;
     std::string out = validUtf8(visible.substr(0, kept));
     if (kept < visible.size() || spansLines) {
@@ -271,7 +263,7 @@ namespace {
 /// Quoted text for a fix description: escapes for line breaks and tabs, cut when long.
 std::string quoted(std::string_view text) {
   constexpr uint32_t kMaxCodePoints = 60;
-  const size_t kept = prefixBytes(text, kMaxCodePoints);
+  const size_t kept = codePointOffset(text, kMaxCodePoints);
   std::string escaped;
   for (const char c : text.substr(0, kept)) {
     if (c == '\n') {

@@ -1,5 +1,6 @@
 #include "values/python_ops.h"
 
+#include "source/code_points.h"
 #include "source/source_text.h"
 
 #include <algorithm>
@@ -22,17 +23,6 @@ bool holds(Op op, std::partial_ordering o) {
   default:
     return false;
   }
-}
-
-/// The byte offset of code point `index` in `text` (text.size() past the end). A byte that
-/// starts no valid sequence counts as one code point, as the lexer has already reported it.
-size_t codePointOffset(std::string_view text, size_t index) {
-  size_t at = 0;
-  for (size_t i = 0; i < index && at < text.size(); ++i) {
-    const uint32_t length = utf8SequenceLength(text, at);
-    at += length == 0 ? 1 : length;
-  }
-  return at;
 }
 
 /// `sequence * flag` (or `flag * sequence`): the sequence once or not at all.
