@@ -60,18 +60,11 @@ uint32_t stepBack(std::string_view text, uint32_t lower, uint32_t pos) {
   return pos - 1;
 }
 
-bool isBlank(char c) {
-  return c == ' ' || c == '\t' || c == '\f' || c == '\v';
-}
+/// The blanks of a line that renderers trim: a line end is never inside the text they trim.
+constexpr std::string_view kBlanks = " \t\f\v";
 
 std::string_view trimView(std::string_view text) {
-  while (!text.empty() && isBlank(text.front())) {
-    text.remove_prefix(1);
-  }
-  while (!text.empty() && isBlank(text.back())) {
-    text.remove_suffix(1);
-  }
-  return text;
+  return trimmed(text, kBlanks);
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 #include "transport/message_reader.h"
 
+#include "support/trim.h"
 #include "transport/logger.h"
 
 #include <limits>
@@ -13,15 +14,9 @@ constexpr std::size_t kMaxHeaderLineBytes = std::size_t{8} * 1024;
 constexpr std::size_t kMaxHeaderLines = 64;
 constexpr std::string_view kLengthHeader = "content-length:";
 
+/// A header line or a transcript line without its spaces, tabs and a CRLF's '\r'.
 std::string_view trim(std::string_view text) {
-  const auto isSpace = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
-  while (!text.empty() && isSpace(text.front())) {
-    text.remove_prefix(1);
-  }
-  while (!text.empty() && isSpace(text.back())) {
-    text.remove_suffix(1);
-  }
-  return text;
+  return trimmed(text, " \t\r");
 }
 
 char lowerAscii(char c) {

@@ -1,5 +1,7 @@
 #include "repair/program_extraction.h"
 
+#include "support/trim.h"
+
 #include <optional>
 #include <vector>
 
@@ -7,13 +9,9 @@ namespace rcl::verifier {
 
 namespace {
 
+/// A line or the whole reply without the white space around it.
 std::string_view trim(std::string_view s) {
-  const auto begin = s.find_first_not_of(" \t\r\n");
-  if (begin == std::string_view::npos) {
-    return {};
-  }
-  const auto end = s.find_last_not_of(" \t\r\n");
-  return s.substr(begin, end - begin + 1);
+  return trimmed(s, " \t\r\n");
 }
 
 struct Block {

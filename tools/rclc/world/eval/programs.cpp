@@ -1,5 +1,7 @@
 #include "rclc/world/eval/programs.h"
 
+#include "support/trim.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <set>
@@ -11,22 +13,14 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// What a line of a program's header comments is trimmed of (a CRLF file's lines end in '\r').
+constexpr std::string_view kSpaces = " \t\r";
+
 std::string withoutTrailingSlashes(std::string folder) {
   while (folder.size() > 1 && folder.back() == '/') {
     folder.pop_back();
   }
   return folder;
-}
-
-std::string_view trimmed(std::string_view text) {
-  const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
-  while (!text.empty() && space(text.front())) {
-    text.remove_prefix(1);
-  }
-  while (!text.empty() && space(text.back())) {
-    text.remove_suffix(1);
-  }
-  return text;
 }
 
 } // namespace
@@ -88,7 +82,7 @@ std::string frontMatterCategory(std::string_view text) {
   constexpr std::string_view key = "category:";
   while (!text.empty()) {
     const size_t end = text.find('\n');
-    const std::string_view line = trimmed(text.substr(0, end));
+    const std::string_view line = trimmed(text.substr(0, end), kSpaces);
     text = end == std::string_view::npos ? std::string_view() : text.substr(end + 1);
     if (line.empty()) {
       continue;
@@ -96,9 +90,9 @@ std::string frontMatterCategory(std::string_view text) {
     if (line.front() != '#') {
       break; // the first statement ends the front matter
     }
-    const std::string_view comment = trimmed(line.substr(1));
+    const std::string_view comment = trimmed(line.substr(1), kSpaces);
     if (comment.substr(0, key.size()) == key) {
-      if (std::string_view name = trimmed(comment.substr(key.size())); !name.empty()) {
+      if (std::string_view name = trimmed(comment.substr(key.size()), kSpaces); !name.empty()) {
         return std::string(name);
       }
     }
