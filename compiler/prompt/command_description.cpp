@@ -1,6 +1,7 @@
 #include "prompt/command_description.h"
 
 #include "prompt/text.h"
+#include "support/enum_names.h"
 
 #include <cctype>
 
@@ -8,21 +9,13 @@ namespace rcl::prompt {
 
 namespace {
 
+/// An argument's or a result's type as the description says it. The types the command table
+/// never gives an argument or a result (unknown, bool, tuple) keep their bare names.
 std::string typePhrase(ValueType type) {
-  switch (type) {
-  case ValueType::Number:
-    return "a number";
-  case ValueType::String:
-    return "a string";
-  case ValueType::List:
-    return "a list";
-  case ValueType::Position:
-    return "a position (x, y, z)";
-  case ValueType::Any:
-    return "any value";
-  default:
-    return std::string(toString(type));
-  }
+  static constexpr std::string_view kPhrases[] = {"unknown", "a number", "a string",
+                                                  "bool",    "a list",   "a position (x, y, z)",
+                                                  "tuple",   "any value"};
+  return std::string(enumName<ValueType::Any>(type, kPhrases));
 }
 
 /// `text` as a sentence: first letter upper case, a full stop at the end.

@@ -20,7 +20,7 @@ add_library(rcl_motion STATIC
   ompl_stage.cpp
   approach.cpp)
 target_include_directories(rcl_motion PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(rcl_motion PUBLIC rcl_world PRIVATE ${RCL_OMPL_LIBRARY})
+target_link_libraries(rcl_motion PUBLIC rcl_world PRIVATE rcl_support ${RCL_OMPL_LIBRARY})
 target_include_directories(rcl_motion SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 
 # The distance transform is the first goto's cost on every new SLAM map; its row sweeps are

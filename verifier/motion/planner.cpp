@@ -7,6 +7,7 @@
 #include "motion/map_cache.h"
 #include "motion/ompl_stage.h"
 #include "motion/plan_memo.h"
+#include "support/enum_names.h"
 
 #include <algorithm>
 #include <cmath>
@@ -371,8 +372,8 @@ PlanResult motion::planPath(const OccupancyGrid& map, const Footprint& footprint
   if (atStart.verdict != SweepResult::Verdict::Free) {
     result.verdict = PlanResult::Verdict::Unreachable;
     result.method = "start check";
-    result.reason =
-        std::string("the start pose is not known free (") + toString(atStart.verdict) + ")";
+    result.reason = std::string("the start pose is not known free (") +
+                    std::string(toString(atStart.verdict)) + ")";
     return result;
   }
 
@@ -508,22 +509,11 @@ PlanResult motion::planPath(const OccupancyGrid& map, const Footprint& footprint
   return result;
 }
 
-const char* toString(PlanResult::Verdict verdict) {
-  switch (verdict) {
-  case PlanResult::Verdict::Reachable:
-    return "reachable";
-  case PlanResult::Verdict::GoalOutsideMap:
-    return "goal outside the map";
-  case PlanResult::Verdict::GoalBlocked:
-    return "goal blocked";
-  case PlanResult::Verdict::GoalUnknown:
-    return "goal unknown";
-  case PlanResult::Verdict::Unreachable:
-    return "unreachable";
-  case PlanResult::Verdict::Undecided:
-    return "undecided";
-  }
-  return "?";
+std::string_view toString(PlanResult::Verdict verdict) {
+  static constexpr std::string_view kNames[] = {"reachable",    "goal outside the map",
+                                                "goal blocked", "goal unknown",
+                                                "unreachable",  "undecided"};
+  return enumName<PlanResult::Verdict::Undecided>(verdict, kNames);
 }
 
 } // namespace rcl::verifier

@@ -82,6 +82,6 @@ ApproachResult planApproach(const OccupancyGrid& map, const Footprint& footprint
 ApproachResult planApproach(const OccupancyGrid& map, const Footprint& footprint, Pose2D start,
                             const WorldObject& object, double standoff = 0.3);
 
-const char* toString(PlanResult::Verdict verdict);
+std::string_view toString(PlanResult::Verdict verdict);
 
 } // namespace rcl::verifier

@@ -4,6 +4,7 @@
 #include "motion/footprint_geometry.h"
 #include "motion/grid_frame.h"
 #include "motion/swept_footprint.h"
+#include "support/enum_names.h"
 
 #include <cmath>
 #include <functional>
@@ -225,18 +226,9 @@ double turnBetween(double from, double to) {
   return motion::wrapAngle(to - from);
 }
 
-const char* toString(SweepResult::Verdict verdict) {
-  switch (verdict) {
-  case SweepResult::Verdict::Free:
-    return "free";
-  case SweepResult::Verdict::Collision:
-    return "collision";
-  case SweepResult::Verdict::Unknown:
-    return "unknown";
-  case SweepResult::Verdict::OutOfMap:
-    return "out of map";
-  }
-  return "?";
+std::string_view toString(SweepResult::Verdict verdict) {
+  static constexpr std::string_view kNames[] = {"free", "collision", "unknown", "out of map"};
+  return enumName<SweepResult::Verdict::OutOfMap>(verdict, kNames);
 }
 
 } // namespace rcl::verifier

@@ -21,6 +21,8 @@
 #include "world/occupancy_grid.h"
 #include "world/pose2d.h"
 
+#include <string_view>
+
 namespace rcl::verifier {
 
 struct SweepResult {
@@ -55,6 +57,6 @@ SweepResult checkPose(const OccupancyGrid& map, const Footprint& footprint, Pose
 /// of a planned path is taken, by the planner that proves it and the simulator that drives it.
 double turnBetween(double from, double to);
 
-const char* toString(SweepResult::Verdict verdict);
+std::string_view toString(SweepResult::Verdict verdict);
 
 } // namespace rcl::verifier

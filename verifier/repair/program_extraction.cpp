@@ -1,5 +1,6 @@
 #include "repair/program_extraction.h"
 
+#include "support/enum_names.h"
 #include "support/trim.h"
 
 #include <optional>
@@ -84,15 +85,8 @@ ExtractedProgram extractProgram(std::string_view reply) {
 }
 
 std::string_view toString(ExtractedProgram::From from) {
-  switch (from) {
-  case ExtractedProgram::From::RclFence:
-    return "rcl-fence";
-  case ExtractedProgram::From::OtherFence:
-    return "fence";
-  case ExtractedProgram::From::BareText:
-    break;
-  }
-  return "bare";
+  static constexpr std::string_view kNames[] = {"rcl-fence", "fence", "bare"};
+  return enumName<ExtractedProgram::From::BareText>(from, kNames);
 }
 
 } // namespace rcl::verifier

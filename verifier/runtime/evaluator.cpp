@@ -2,6 +2,7 @@
 
 #include "runtime/command_behaviour.h"
 #include "sema/types.h"
+#include "support/enum_names.h"
 #include "values/python_ops.h"
 
 namespace rcl::verifier {
@@ -10,22 +11,11 @@ namespace {
 
 using Kind = RuntimeValue::Kind;
 
+/// What kind of value `v` is, as an error names it ("a number").
 std::string kindName(const RuntimeValue& v) {
-  switch (v.kind()) {
-  case Kind::Number:
-    return "a number";
-  case Kind::String:
-    return "a string";
-  case Kind::Bool:
-    return "a bool";
-  case Kind::Tuple:
-    return "a tuple";
-  case Kind::List:
-    return "a list";
-  case Kind::Unknown:
-    break;
-  }
-  return "an unknown value";
+  static constexpr std::string_view kNames[] = {"an unknown value", "a number", "a string",
+                                                "a bool",           "a tuple",  "a list"};
+  return std::string(enumName<Kind::List>(v.kind(), kNames));
 }
 
 class Evaluator {

@@ -1,5 +1,6 @@
 #include "world/urdf_loader.h"
 
+#include "support/enum_names.h"
 #include "world/file_io.h"
 #include "world/load_error.h"
 
@@ -61,23 +62,11 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& pose) {
   return transform;
 }
 
-std::string typeName(int type) {
-  switch (type) {
-  case urdf::Joint::REVOLUTE:
-    return "revolute";
-  case urdf::Joint::CONTINUOUS:
-    return "continuous";
-  case urdf::Joint::PRISMATIC:
-    return "prismatic";
-  case urdf::Joint::FLOATING:
-    return "floating";
-  case urdf::Joint::PLANAR:
-    return "planar";
-  case urdf::Joint::FIXED:
-    return "fixed";
-  default:
-    return "unknown";
-  }
+/// A urdf::Joint's type as the URDF file writes it ("revolute").
+std::string typeName(decltype(urdf::Joint::type) type) {
+  static constexpr std::string_view kNames[] = {"unknown",  "revolute", "continuous", "prismatic",
+                                                "floating", "planar",   "fixed"};
+  return std::string(enumName<urdf::Joint::FIXED>(type, kNames));
 }
 
 template <typename Map> std::string listNames(const Map& items) {

@@ -84,7 +84,7 @@ LoopOutcome closedLoop(const Compilation& compilation, const World& world, int m
         out.invariantFailures.push_back("after round " + std::to_string(r + 1) +
                                         " the robot stands at (" + std::to_string(at.x) + ", " +
                                         std::to_string(at.y) + ") where its own map says " +
-                                        toString(here.verdict));
+                                        std::string(toString(here.verdict)));
       }
     }
   }
