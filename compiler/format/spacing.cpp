@@ -2,22 +2,6 @@
 
 namespace rcl {
 
-bool endsOperand(TokenKind kind) {
-  switch (kind) {
-  case TokenKind::Identifier:
-  case TokenKind::Number:
-  case TokenKind::String:
-  case TokenKind::True:
-  case TokenKind::False:
-  case TokenKind::RParen:
-  case TokenKind::RBracket:
-  case TokenKind::Query0: // `get_objects` is a whole primary without its optional "()"
-    return true;
-  default:
-    return false;
-  }
-}
-
 bool spaceBetween(TokenKind previous, bool previousIsUnary, TokenKind next) {
   switch (next) {
   case TokenKind::Comma:

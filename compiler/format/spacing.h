@@ -1,12 +1,9 @@
 #pragma once
 // Which tokens of one line are written with a space between them (docs/formatting.md).
 
-#include "lexer/token.h"
+#include "lexer/operands.h"
 
 namespace rcl {
-
-/// A token that can end an operand: after one, '-' and '+' are binary and '[' indexes.
-bool endsOperand(TokenKind kind);
 
 /// Whether a space separates `next` from `previous` on the same line. `previousIsUnary` says
 /// `previous` is a prefix '-' or '+' (decided by the token before it, see endsOperand).

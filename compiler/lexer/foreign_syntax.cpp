@@ -21,6 +21,7 @@
 
 #include "diagnostics/codes.h"
 #include "lexer/lexer_internal.h"
+#include "lexer/operands.h"
 
 #include <cctype>
 #include <string>
@@ -233,21 +234,8 @@ void Lexer::slash() {
     simpleOperator('/');
     return;
   }
-  const bool afterValue = lineHasToken_ && !out_.tokens.empty() && [&] {
-    switch (out_.tokens.back().kind) {
-    case TokenKind::Number:
-    case TokenKind::Identifier:
-    case TokenKind::String:
-    case TokenKind::RParen:
-    case TokenKind::RBracket:
-    case TokenKind::True:
-    case TokenKind::False:
-    case TokenKind::Query0:
-      return true;
-    default:
-      return false;
-    }
-  }();
+  const bool afterValue =
+      lineHasToken_ && !out_.tokens.empty() && endsOperand(out_.tokens.back().kind);
   const uint32_t lineEnd = physicalLineEnd(begin);
   if (next == '/') {
     // `n // 2` is Python's floor division: after a value, before one operand that the line goes

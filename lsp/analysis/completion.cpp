@@ -2,6 +2,8 @@
 
 #include "analysis/hover.h"
 #include "analysis/syntax_lookup.h"
+#include "lexer/operands.h"
+#include "parser/statement_walk.h"
 
 #include <algorithm>
 #include <set>
@@ -75,22 +77,7 @@ std::optional<size_t> stringAt(const Compilation& unit, uint32_t offset) {
 /// `]`, `True`, `get_objects`): what follows is an operator, not the start of an expression.
 bool afterOperand(const Compilation& unit, uint32_t begin) {
   const auto index = lastTokenBefore(unit, begin);
-  if (!index) {
-    return false;
-  }
-  switch (unit.parse().tokens[*index].kind) {
-  case TokenKind::Identifier:
-  case TokenKind::Number:
-  case TokenKind::String:
-  case TokenKind::RParen:
-  case TokenKind::RBracket:
-  case TokenKind::True:
-  case TokenKind::False:
-  case TokenKind::Query0:
-    return true;
-  default:
-    return false;
-  }
+  return index && endsOperand(unit.parse().tokens[*index].kind);
 }
 
 /// The command whose object-name argument the string at `stringIndex` is.
