@@ -1,6 +1,7 @@
 #include "parser/fix_edits.h"
 
 #include "parser/parser.h"
+#include "parser/statement_walk.h"
 
 #include <algorithm>
 
@@ -14,11 +15,6 @@ constexpr size_t kMaxRewrite = 400;
 constexpr size_t kMaxBlockTokens = 20000;
 
 thread_local bool tChecking = false;
-
-bool isLineEnd(TokenKind k) {
-  return k == TokenKind::Newline || k == TokenKind::EndOfFile || k == TokenKind::Dedent ||
-         k == TokenKind::Indent;
-}
 
 } // namespace
 
@@ -38,23 +34,13 @@ bool parsesAsRcl(std::string_view text, const CommandTable& commands) {
 
 StatementSpan statementSpan(const std::vector<Token>& tokens, size_t start) {
   StatementSpan span{start, start, start, false};
-  int depth = 0;
-  size_t i = start;
-  for (; i < tokens.size(); ++i) {
-    const TokenKind k = tokens[i].kind;
-    if (k == TokenKind::LParen || k == TokenKind::LBracket) {
-      ++depth;
-    } else if ((k == TokenKind::RParen || k == TokenKind::RBracket) && depth > 0) {
-      --depth;
-    } else if (isLineEnd(k) ||
-               (depth == 0 && (k == TokenKind::Semicolon || k == TokenKind::Colon))) {
-      break;
-    }
+  const size_t end = walkStatement(tokens, start, [&](size_t i, int) {
     if (!tokens[i].synthetic()) {
       span.last = i;
     }
-  }
-  span.terminator = std::min(i, tokens.size() - 1);
+    return true;
+  });
+  span.terminator = std::min(end, tokens.size() - 1);
   span.semicolon =
       tokens[span.terminator].kind == TokenKind::Semicolon && !tokens[span.terminator].synthetic();
   return span;
@@ -120,7 +106,7 @@ std::optional<FixIt> editStatement(const SourceText& source, const std::vector<T
 std::optional<FixIt> removeStatement(const SourceText& source, const std::vector<Token>& tokens,
                                      size_t start, std::string title) {
   const StatementSpan span = statementSpan(tokens, start);
-  const bool firstOnLine = start == 0 || isLineEnd(tokens[start - 1].kind);
+  const bool firstOnLine = start == 0 || endsLine(tokens[start - 1].kind);
   size_t end = span.terminator;
   if (span.semicolon) {
     ++end;
@@ -151,17 +137,10 @@ std::optional<FixIt> removeStatement(const SourceText& source, const std::vector
 std::optional<BlockSpan> blockAfterHeader(const SourceText& source,
                                           const std::vector<Token>& tokens, size_t header) {
   BlockSpan block;
+  // Brackets join their lines, so the header's line ends at the first line-end token.
   size_t i = header;
-  int depth = 0;
-  for (; i < tokens.size(); ++i) {
-    const TokenKind k = tokens[i].kind;
-    if (k == TokenKind::LParen || k == TokenKind::LBracket) {
-      ++depth;
-    } else if ((k == TokenKind::RParen || k == TokenKind::RBracket) && depth > 0) {
-      --depth;
-    } else if (isLineEnd(k)) {
-      break;
-    }
+  while (i < tokens.size() && !endsLine(tokens[i].kind)) {
+    ++i;
   }
   if (i == header || i + 1 >= tokens.size() || tokens[i].kind != TokenKind::Newline ||
       tokens[i - 1].kind != TokenKind::Colon || tokens[i + 1].kind != TokenKind::Indent) {

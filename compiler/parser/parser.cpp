@@ -19,6 +19,7 @@
 #include "generated/parser/ll1_tables.h"
 #include "lexer/lexer.h"
 #include "parser/fix_edits.h"
+#include "parser/statement_walk.h"
 #include "parser/syntax_errors.h"
 #include "parser/tree_builder.h"
 
@@ -42,20 +43,6 @@ constexpr bool passesOperandUp(int production) {
   const BuildAction action = ll1::kProductions[production].action;
   return action == BuildAction::BoolChain || action == BuildAction::BinaryChain ||
          action == BuildAction::Compare || action == BuildAction::Postfix;
-}
-
-bool isSync(TokenKind kind) {
-  switch (kind) {
-  case TokenKind::Semicolon:
-  case TokenKind::Colon:
-  case TokenKind::Newline:
-  case TokenKind::Indent:
-  case TokenKind::Dedent:
-  case TokenKind::EndOfFile:
-    return true;
-  default:
-    return false;
-  }
 }
 
 /// The leftmost derivation the table forces from a nonterminal on a given token, done once:
@@ -494,20 +481,7 @@ TextRange Parser::statementRange() {
   }
   const size_t start = std::min(statementStart_, tokens_.size() - 1);
   const uint32_t begin = start > 0 ? tokens_[start - 1].range.end : 0;
-  size_t i = std::max(start, pos_);
-  int depth = 0;
-  for (; i < tokens_.size(); ++i) {
-    const TokenKind k = tokens_[i].kind;
-    if (k == TokenKind::LParen || k == TokenKind::LBracket) {
-      ++depth;
-    } else if ((k == TokenKind::RParen || k == TokenKind::RBracket) && depth > 0) {
-      --depth;
-    } else if (k == TokenKind::Newline || k == TokenKind::EndOfFile || k == TokenKind::Dedent ||
-               k == TokenKind::Indent ||
-               (depth == 0 && (k == TokenKind::Semicolon || k == TokenKind::Colon))) {
-      break;
-    }
-  }
+  const size_t i = statementTerminator(tokens_, std::max(start, pos_));
   const uint32_t end = i < tokens_.size() ? tokens_[i].range.begin : source_.size();
   rangeOfStatement_ = statementStart_;
   statementEnd_ = i;
@@ -691,9 +665,9 @@ void Parser::panic() {
   const bool header = first == TokenKind::If || first == TokenKind::Elif ||
                       first == TokenKind::Else || first == TokenKind::While ||
                       first == TokenKind::For;
-  while (!isSync(tokens_[pos_].kind) || (tokens_[pos_].kind == TokenKind::Colon && !header &&
-                                         tokens_[pos_ + 1].kind != TokenKind::Newline &&
-                                         tokens_[pos_ + 1].kind != TokenKind::EndOfFile)) {
+  while (!endsStatement(tokens_[pos_].kind) || (tokens_[pos_].kind == TokenKind::Colon && !header &&
+                                                tokens_[pos_ + 1].kind != TokenKind::Newline &&
+                                                tokens_[pos_ + 1].kind != TokenKind::EndOfFile)) {
     ++pos_;
   }
   while (!stack_.empty()) {

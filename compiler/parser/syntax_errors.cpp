@@ -2,6 +2,7 @@
 
 #include "diagnostics/codes.h"
 #include "parser/fix_edits.h"
+#include "parser/statement_walk.h"
 
 #include <algorithm>
 #include <string>
@@ -118,51 +119,23 @@ TextRange anchor(const SyntaxErrorContext& c, size_t i) {
   return t.range;
 }
 
-/// The end of the statement that starts at `from`: the last token before ';' or the line end.
-size_t statementEnd(const std::vector<Token>& tokens, size_t from) {
-  size_t last = from;
-  int depth = 0;
-  for (size_t i = from; i < tokens.size(); ++i) {
-    const TokenKind k = tokens[i].kind;
-    if (k == TokenKind::LParen || k == TokenKind::LBracket) {
-      ++depth;
-    } else if ((k == TokenKind::RParen || k == TokenKind::RBracket) && depth > 0) {
-      --depth;
-    } else if (k == TokenKind::Newline || k == TokenKind::EndOfFile || k == TokenKind::Dedent ||
-               k == TokenKind::Indent ||
-               (depth == 0 && (k == TokenKind::Semicolon || k == TokenKind::Colon))) {
-      break;
-    }
-    if (!tokens[i].synthetic()) {
-      last = i;
-    }
-  }
-  return last;
-}
-
 /// Counts the comma-separated arguments written from token `from` to the end of the statement,
 /// or, for a call (`insideParens`), to the ')' that closes its argument list.
 size_t countArguments(const std::vector<Token>& tokens, size_t from, bool insideParens) {
   size_t commas = 0;
   bool any = false;
-  int depth = 0;
-  for (size_t i = from; i < tokens.size(); ++i) {
+  walkStatement(tokens, from, [&](size_t i, int depth) {
     const TokenKind k = tokens[i].kind;
-    if (k == TokenKind::Newline || k == TokenKind::EndOfFile || k == TokenKind::Dedent ||
-        (depth == 0 && (k == TokenKind::Semicolon || k == TokenKind::Colon ||
-                        (insideParens && k == TokenKind::RParen)))) {
-      break;
+    if (depth == 0 && insideParens && k == TokenKind::RParen) {
+      return false; // the call's own ')'
     }
-    if (k == TokenKind::LParen || k == TokenKind::LBracket) {
-      ++depth;
-    } else if (k == TokenKind::RParen || k == TokenKind::RBracket) {
-      --depth;
-    } else if (k == TokenKind::Comma && depth == 0) {
+    if (depth == 0 && k == TokenKind::Comma) {
       ++commas;
-      continue;
+    } else {
+      any = true;
     }
-    any = true;
-  }
+    return true;
+  });
   return any || commas > 0 ? commas + 1 : 0;
 }
 
@@ -172,30 +145,20 @@ std::vector<std::string> argumentTexts(const SourceText& source, const std::vect
                                        size_t from) {
   std::vector<std::string> parts;
   size_t first = from;
-  int depth = 0;
   const auto close = [&](size_t last) {
     if (last >= first) {
       parts.emplace_back(tokenText(source, tokens, first, last));
     }
   };
-  size_t i = from;
-  for (; i < tokens.size(); ++i) {
-    const TokenKind k = tokens[i].kind;
-    if (k == TokenKind::Newline || k == TokenKind::EndOfFile || k == TokenKind::Dedent ||
-        (depth == 0 && (k == TokenKind::Semicolon || k == TokenKind::Colon))) {
-      break;
-    }
-    if (k == TokenKind::LParen || k == TokenKind::LBracket) {
-      ++depth;
-    } else if (k == TokenKind::RParen || k == TokenKind::RBracket) {
-      --depth;
-    } else if (k == TokenKind::Comma && depth == 0) {
+  const size_t end = walkStatement(tokens, from, [&](size_t i, int depth) {
+    if (depth == 0 && tokens[i].kind == TokenKind::Comma) {
       close(i - 1);
       first = i + 1;
     }
-  }
-  if (i > 0) {
-    close(i - 1);
+    return true;
+  });
+  if (end > 0) {
+    close(end - 1);
   }
   return parts;
 }
@@ -269,7 +232,7 @@ std::optional<Diagnostic> argumentCount(const SyntaxErrorContext& c) {
     }
   }
   message += ", got " + std::to_string(got);
-  const size_t end = call ? c.at : statementEnd(c.tokens, *command);
+  const size_t end = call ? c.at : statementSpan(c.tokens, *command).last;
   TextRange range{t.range.begin, std::max(t.range.end, c.tokens[end].range.end)};
   std::string hint = "write it as '" + info.signature() + ";'";
   if (info.isQuery) {
@@ -302,7 +265,7 @@ std::optional<Diagnostic> argumentCount(const SyntaxErrorContext& c) {
   }
   if (want == 0 && got > 0) {
     // slam 5; get_objects(1): a command that takes nothing, given something. Drop it.
-    const size_t last = call ? c.at : statementEnd(c.tokens, *command);
+    const size_t last = call ? c.at : statementSpan(c.tokens, *command).last;
     const bool parens = c.tokens[*command + 1].kind == TokenKind::LParen;
     size_t close = *command + 1;
     for (int depth = 0; parens && close < c.tokens.size(); ++close) {
@@ -465,7 +428,7 @@ Diagnostic describeSyntaxError(const SyntaxErrorContext& c) {
     const bool call = tok.kind == TokenKind::LParen;
     if (guess) {
       // Show the statement as it would read with the fix, so the reader sees the whole change.
-      const size_t last = statementEnd(c.tokens, start);
+      const size_t last = statementSpan(c.tokens, start).last;
       std::string fixed(c.source.slice({first.range.end, c.tokens[last].range.end}));
       fixed = guess->name + fixed;
       if (call && !guess->isQuery) {

@@ -100,19 +100,7 @@ const CommandInfo* objectCommandBefore(const Compilation& unit, size_t stringInd
 
 bool atStatementStart(const Compilation& unit, uint32_t wordBegin) {
   const auto index = lastTokenBefore(unit, wordBegin);
-  if (!index) {
-    return true;
-  }
-  switch (unit.parse().tokens[*index].kind) {
-  case TokenKind::Newline:
-  case TokenKind::Indent:
-  case TokenKind::Dedent:
-  case TokenKind::Semicolon:
-  case TokenKind::Colon:
-    return true;
-  default:
-    return false;
-  }
+  return !index || endsStatement(unit.parse().tokens[*index].kind);
 }
 
 std::string escapeSnippet(std::string_view text) {
@@ -249,8 +237,8 @@ CompletionResult complete(const Compilation& unit, uint32_t offset,
     if (definitions.empty() || seen.count(variable.name)) {
       continue; // never assigned, or only "assigned" by a misspelt command
     }
-    const bool onlyHere = definitions.size() == 1 && variable.uses.empty() &&
-                          definitions.front().begin == begin;
+    const bool onlyHere =
+        definitions.size() == 1 && variable.uses.empty() && definitions.front().begin == begin;
     if (onlyHere) {
       continue;
     }
