@@ -57,6 +57,17 @@ Diagnostic make(std::string_view code, TextRange range, std::string message, std
                         std::move(hint));
 }
 
+/// The same, offering `fix` when there is one. By reference, so that a hint worded from `fix`
+/// in the same call still sees it: the fix is moved only once every argument is evaluated.
+Diagnostic make(std::string_view code, TextRange range, std::string message, std::string hint,
+                std::optional<FixIt>&& fix) {
+  Diagnostic d = make(code, range, std::move(message), std::move(hint));
+  if (fix) {
+    d.fixes.push_back(std::move(*fix));
+  }
+  return d;
+}
+
 /// Everything the constructs below need to read the tokens around the error.
 struct Reader {
   const SyntaxErrorContext& c;
@@ -212,11 +223,7 @@ std::optional<Diagnostic> foreignHeader(const Reader& r) {
   if (block) {
     hint += "; the indented lines below are checked as ordinary statements";
   }
-  Diagnostic d = make(codes::ForeignBlock, range, std::move(message), std::move(hint));
-  if (fix) {
-    d.fixes.push_back(std::move(*fix));
-  }
-  return d;
+  return make(codes::ForeignBlock, range, std::move(message), std::move(hint), std::move(fix));
 }
 
 // --- statements starting with a word of another language -------------------------------------
@@ -486,13 +493,10 @@ std::optional<Diagnostic> multipleAssignment(const Reader& r) {
   if (!replacement.empty()) {
     fix = r.rewrite(start, replacement, "Assign one variable at a time");
   }
-  Diagnostic d = make(codes::MultipleAssignment, r.range(start, span.last), std::move(message),
-                      fix ? "write one assignment per variable: '" + replacement + ";'"
-                          : std::string("write one assignment per variable, e.g. 'x = 1; y = 2;'"));
-  if (fix) {
-    d.fixes.push_back(std::move(*fix));
-  }
-  return d;
+  return make(codes::MultipleAssignment, r.range(start, span.last), std::move(message),
+              fix ? "write one assignment per variable: '" + replacement + ";'"
+                  : std::string("write one assignment per variable, e.g. 'x = 1; y = 2;'"),
+              std::move(fix));
 }
 
 // --- keyword arguments ----------------------------------------------------------------------
@@ -578,16 +582,12 @@ std::optional<Diagnostic> keywordArgument(const Reader& r) {
     example = info.name + " " + list + ";";
     fix = r.rewrite(c.statementStart, info.name + " " + list, "Pass the arguments in order");
   }
-  Diagnostic d =
-      make(codes::KeywordArgument, r.range(at - 1, at),
-           "RCL has no keyword arguments: '" + name + "=' names an argument of " + info.name,
-           fix ? "give the values in order, without names: '" + example + "'"
-               : "give the values in order, without names: '" + info.signature() +
-                     (info.isQuery ? "'" : ";'"));
-  if (fix) {
-    d.fixes.push_back(std::move(*fix));
-  }
-  return d;
+  return make(codes::KeywordArgument, r.range(at - 1, at),
+              "RCL has no keyword arguments: '" + name + "=' names an argument of " + info.name,
+              fix ? "give the values in order, without names: '" + example + "'"
+                  : "give the values in order, without names: '" + info.signature() +
+                        (info.isQuery ? "'" : ";'"),
+              std::move(fix));
 }
 
 // --- expressions ----------------------------------------------------------------------------
@@ -1218,16 +1218,14 @@ std::optional<TakenAsCommand> takeAsCommand(const SyntaxErrorContext& context) {
     fix->range = r.tok(at).range; // only the name changes
     fix->newText = guess->name;
   }
-  Diagnostic d =
+  return TakenAsCommand{
       make(codes::UnknownCommand, r.tok(at).range,
            "unknown command '" + name + "'; did you mean '" + guess->name + "'?",
            fix ? "write '" + statement + ";'"
                : "write it as '" +
-                     (guess->example.empty() ? guess->signature() + ";" : guess->example) + "'");
-  if (fix) {
-    d.fixes.push_back(std::move(*fix));
-  }
-  return TakenAsCommand{std::move(d), *index};
+                     (guess->example.empty() ? guess->signature() + ";" : guess->example) + "'",
+           std::move(fix)),
+      *index};
 }
 
 } // namespace rcl
