@@ -64,4 +64,17 @@ const NumberUnit* numberUnit(std::string_view word) {
   return nullptr;
 }
 
+std::string unitWord(std::string_view unit) {
+  if (unit == "m") {
+    return "metres";
+  }
+  if (unit == "deg") {
+    return "degrees";
+  }
+  if (unit == "s") {
+    return "seconds";
+  }
+  return std::string(unit);
+}
+
 } // namespace rcl

@@ -4,6 +4,7 @@
 // unit glued to a number (L003), the parser for a unit written as a word after one (S001); both
 // offer the plain number in RCL's unit as the fix.
 
+#include <string>
 #include <string_view>
 
 namespace rcl {
@@ -18,5 +19,9 @@ struct NumberUnit {
 /// The unit named `word`, or nullptr. Words compare ignoring case ("Meters"); the one- and
 /// two-letter units only in lower case, since "1M" may mean a million.
 const NumberUnit* numberUnit(std::string_view word);
+
+/// A unit of the command table in words: m -> metres, deg -> degrees, s -> seconds (any other
+/// as it is written). The prompt and the range messages say units this way.
+std::string unitWord(std::string_view unit);
 
 } // namespace rcl

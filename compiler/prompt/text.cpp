@@ -30,19 +30,6 @@ std::string stringLiteral(std::string_view text) {
   return out + "\"";
 }
 
-std::string unitWord(std::string_view unit) {
-  if (unit == "m") {
-    return "metres";
-  }
-  if (unit == "deg") {
-    return "degrees";
-  }
-  if (unit == "s") {
-    return "seconds";
-  }
-  return std::string(unit);
-}
-
 std::string joinWords(const std::vector<std::string>& words, std::string_view lastSeparator) {
   std::string out;
   for (size_t i = 0; i < words.size(); ++i) {

@@ -3,6 +3,8 @@
 // the C++ locale, so the prompt is the same bytes everywhere. Numbers are written with
 // formatNumber (support/number_format.h), NumberFormat::decimals: 0.5, 90, -1.25.
 
+#include "lexer/units.h"
+
 #include <string>
 #include <string_view>
 #include <vector>
@@ -13,8 +15,8 @@ namespace rcl::prompt {
 /// control characters) are dropped, so the literal always stays on one line.
 std::string stringLiteral(std::string_view text);
 
-/// A unit of the command table in words: m -> metres, deg -> degrees, s -> seconds.
-std::string unitWord(std::string_view unit);
+/// A unit of the command table in words (lexer/units.h), as the prompt says it.
+using rcl::unitWord;
 
 /// "a", "a and b", "a, b and c".
 std::string joinWords(const std::vector<std::string>& words,

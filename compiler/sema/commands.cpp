@@ -1,4 +1,5 @@
 #include "diagnostics/codes.h"
+#include "lexer/units.h"
 #include "sema/analysis.h"
 
 #include <algorithm>
@@ -9,21 +10,6 @@ namespace rcl::sema {
 
 namespace {
 
-/// The unit in words: "metres", "degrees", "seconds".
-std::string unitWords(const std::string& unit) {
-  if (unit == "m") {
-    return "metres";
-  }
-  if (unit == "deg") {
-    return "degrees";
-  }
-  if (unit == "s") {
-    return "seconds";
-  }
-  return unit;
-}
-
-/// "an angle", "a distance".
 /// "1.5", "90", ".5": a number as RCL writes it (spec section 2), nothing else.
 bool isPlainNumber(std::string_view s) {
   size_t digits = 0;
@@ -211,7 +197,7 @@ void Analyzer::checkRange(const Node* c, const Node* where, const CommandInfo& i
   // -0.3 is written as a literal too.
   literal =
       literal || (where->kind == NodeKind::Unary && where->child(0)->kind == NodeKind::Number);
-  const std::string units = unitWords(arg.unit);
+  const std::string units = unitWord(arg.unit);
   // "wait needs seconds >= 0": the unit is not said twice.
   const std::string unitText = units.empty() || units == arg.name ? "" : " " + units;
   const NumberRange& range = arg.range;
