@@ -6,14 +6,6 @@ namespace rcl::verifier {
 
 namespace {
 
-size_t sequenceSize(const std::vector<RuntimeValue>& elements) {
-  size_t size = 1;
-  for (const RuntimeValue& e : elements) {
-    size += e.size();
-  }
-  return size;
-}
-
 // describe() keeps messages to one line: a string is cut after this many bytes, a sequence
 // after this many elements.
 constexpr size_t kDescribedStringBytes = 60;
@@ -44,10 +36,8 @@ RuntimeValue RuntimeValue::boolean(bool value) {
 }
 
 RuntimeValue RuntimeValue::tuple(std::vector<RuntimeValue> elements) {
-  RuntimeValue v;
+  RuntimeValue v = list(std::move(elements)); // the same sequence, read as a tuple
   v.kind_ = Kind::Tuple;
-  v.elements_ = std::move(elements);
-  v.size_ = sequenceSize(v.elements_);
   return v;
 }
 
@@ -55,7 +45,9 @@ RuntimeValue RuntimeValue::list(std::vector<RuntimeValue> elements) {
   RuntimeValue v;
   v.kind_ = Kind::List;
   v.elements_ = std::move(elements);
-  v.size_ = sequenceSize(v.elements_);
+  for (const RuntimeValue& e : v.elements_) {
+    v.size_ += e.size();
+  }
   return v;
 }
 
