@@ -48,62 +48,12 @@ public:
   // Lattice ends for the start: translate at the start yaw to a nearby cell centre, then (on
   // a cell that is not any-yaw) turn to a neighbouring bin.
   std::vector<LatticeEnd> startEnds(const Lattice& lattice, Belief belief) const {
-    std::vector<LatticeEnd> ends;
-    for (const Cell c : around(startCell_)) {
-      if (!lattice.passable(c)) {
-        continue;
-      }
-      const Point2 centre = centreOf(map_, c);
-      const SweepResult link = sweepSegment(map_, footprint_, start_, centre, belief);
-      if (!acceptable(link)) {
-        continue;
-      }
-      const double cost = link.safeAmount / map_.resolution();
-      if (lattice.anyYaw(c)) {
-        ends.push_back({{c, lattice.anyYawBin()}, cost});
-        continue;
-      }
-      for (const int bin : binsAround(lattice, start_.yaw)) {
-        const double turn = turnBetween(start_.yaw, mapYaw(lattice, bin));
-        const SweepResult rotation =
-            sweepRotation(map_, footprint_, {centre.x, centre.y, start_.yaw}, turn, belief);
-        if (acceptable(rotation)) {
-          ends.push_back({{c, bin}, cost + std::abs(turn) * fields_->outerCells});
-        }
-      }
-    }
-    return ends;
+    return endsAround(lattice, belief, start_, startCell_, Way::Leave);
   }
 
   // Lattice ends for the goal: from a nearby cell centre, turn to the goal yaw and translate.
   std::vector<LatticeEnd> goalEnds(const Lattice& lattice, Belief belief) const {
-    std::vector<LatticeEnd> ends;
-    for (const Cell c : around(goalCell_)) {
-      if (!lattice.passable(c)) {
-        continue;
-      }
-      const Point2 centre = centreOf(map_, c);
-      const SweepResult link = sweepSegment(map_, footprint_, {centre.x, centre.y, goal_.yaw},
-                                            {goal_.x, goal_.y}, belief);
-      if (!acceptable(link)) {
-        continue;
-      }
-      const double cost = link.safeAmount / map_.resolution();
-      if (lattice.anyYaw(c)) {
-        ends.push_back({{c, lattice.anyYawBin()}, cost});
-        continue;
-      }
-      for (const int bin : binsAround(lattice, goal_.yaw)) {
-        const double binYaw = mapYaw(lattice, bin);
-        const double turn = turnBetween(binYaw, goal_.yaw);
-        const SweepResult rotation =
-            sweepRotation(map_, footprint_, {centre.x, centre.y, binYaw}, turn, belief);
-        if (acceptable(rotation)) {
-          ends.push_back({{c, bin}, cost + std::abs(turn) * fields_->outerCells});
-        }
-      }
-    }
-    return ends;
+    return endsAround(lattice, belief, goal_, goalCell_, Way::Arrive);
   }
 
   static bool connected(const Regions& regions, const OccupancyGrid& map,
@@ -277,6 +227,47 @@ public:
   }
 
 private:
+  // Whether the real pose is left (the start) or arrived at (the goal): the same motions, in
+  // the opposite order and direction.
+  enum class Way { Leave, Arrive };
+
+  // The lattice ends of `pose` (in `cell`): the straight move between it and a nearby cell
+  // centre at its yaw, and on a cell that is not any-yaw the turn at that centre between its
+  // yaw and a neighbouring bin; leaving moves then turns, arriving turns then moves.
+  std::vector<LatticeEnd> endsAround(const Lattice& lattice, Belief belief, Pose2D pose, Cell cell,
+                                     Way way) const {
+    const bool leave = way == Way::Leave;
+    std::vector<LatticeEnd> ends;
+    for (const Cell c : around(cell)) {
+      if (!lattice.passable(c)) {
+        continue;
+      }
+      const Point2 centre = centreOf(map_, c);
+      const SweepResult link = leave
+                                   ? sweepSegment(map_, footprint_, pose, centre, belief)
+                                   : sweepSegment(map_, footprint_, {centre.x, centre.y, pose.yaw},
+                                                  {pose.x, pose.y}, belief);
+      if (!acceptable(link)) {
+        continue;
+      }
+      const double cost = link.safeAmount / map_.resolution();
+      if (lattice.anyYaw(c)) {
+        ends.push_back({{c, lattice.anyYawBin()}, cost});
+        continue;
+      }
+      for (const int bin : binsAround(lattice, pose.yaw)) {
+        const double binYaw = mapYaw(lattice, bin);
+        const double turn = leave ? turnBetween(pose.yaw, binYaw) : turnBetween(binYaw, pose.yaw);
+        const SweepResult rotation = sweepRotation(
+            map_, footprint_, {centre.x, centre.y, leave ? pose.yaw : binYaw}, turn, belief);
+        if (acceptable(rotation)) {
+          ends.push_back({{c, bin}, cost + std::abs(turn) * fields_->outerCells});
+        }
+      }
+    }
+    return ends;
+  }
+
   static std::vector<Cell> around(Cell c) {
     std::vector<Cell> cells{c}; // the cell under the pose first: its link is the shortest
     for (int dy = -1; dy <= 1; ++dy) {
