@@ -183,11 +183,7 @@ bool Lexer::curlyQuotedString(uint32_t begin, uint32_t length, char family) {
                          "use straight quotes \" or '");
   addFix(d, "Use straight quotes", range,
          std::string(1, family) + std::string(contents) + std::string(1, family));
-  // Invalid UTF-8 inside is its own error, reported like in a normal string.
-  for (uint32_t i = begin + length; i < closeEnd - closeLength;) {
-    const uint32_t n = byteAt(i) < 0x80 ? 1 : utf8SequenceLength(text_, i);
-    i = n == 0 ? invalidUtf8(i) : i + n;
-  }
+  invalidUtf8In(begin + length, closeEnd - closeLength);
   pos_ = closeEnd;
   token(TokenKind::String, begin, closeEnd, TokenHasError);
   return true;
@@ -214,10 +210,7 @@ bool Lexer::backtickString(uint32_t begin) {
     addFix(d, "Use straight quotes", range,
            std::string(1, quote) + std::string(contents) + std::string(1, quote));
   }
-  for (uint32_t i = begin + 1; i < p;) {
-    const uint32_t n = byteAt(i) < 0x80 ? 1 : utf8SequenceLength(text_, i);
-    i = n == 0 ? invalidUtf8(i) : i + n;
-  }
+  invalidUtf8In(begin + 1, p);
   pos_ = end;
   token(TokenKind::String, begin, end, TokenHasError);
   return true;

@@ -42,6 +42,45 @@ bool isSpace(char c) {
   return c == ' ' || c == '\t' || c == '\f';
 }
 
+enum class KeepFirstLine { No, Yes };
+
+/// The lines of a comment written another language's way (`text`, without its delimiters) as
+/// '#' lines: the first where the comment starts, the others at `indent`, joined with the
+/// text's own line ends (CRLF when it holds a '\r'). Each line loses the spaces around it and,
+/// at its start, the characters of `leaders` (the '*' that C comments repeat). Blank lines are
+/// dropped, except the first with `keepFirst`, which stays a bare '#' where the comment began;
+/// all-blank text is one '#'.
+std::string hashComments(std::string_view text, std::string_view indent, std::string_view leaders,
+                         KeepFirstLine keepFirst) {
+  const bool crlf = text.find('\r') != std::string_view::npos;
+  std::string out;
+  size_t start = 0;
+  bool firstLine = true;
+  while (start <= text.size()) {
+    size_t stop = text.find('\n', start);
+    if (stop == std::string_view::npos) {
+      stop = text.size();
+    }
+    std::string_view part = text.substr(start, stop - start);
+    while (!part.empty() &&
+           (isSpace(part.front()) || leaders.find(part.front()) != std::string_view::npos)) {
+      part.remove_prefix(1);
+    }
+    while (!part.empty() && (isSpace(part.back()) || part.back() == '\r')) {
+      part.remove_suffix(1);
+    }
+    if (!part.empty() || (firstLine && keepFirst == KeepFirstLine::Yes)) {
+      if (!firstLine) {
+        out += (crlf ? "\r\n" : "\n") + std::string(indent);
+      }
+      out += part.empty() ? "#" : "# " + std::string(part);
+      firstLine = false;
+    }
+    start = stop + 1;
+  }
+  return out.empty() ? "#" : out;
+}
+
 std::string lowerCase(std::string_view word) {
   std::string out(word);
   for (char& c : out) {
@@ -300,39 +339,11 @@ void Lexer::slash() {
   if (alone) {
     // Each line of the comment becomes a '#' line at the indentation of the first.
     const TextRange line = wholeLine(begin);
-    const std::string indent(text_.substr(line.begin, begin - line.begin));
-    const bool crlf = text_.substr(begin, end - begin).find('\r') != std::string_view::npos;
-    std::string inner(text_.substr(begin + 2, end - 2 - (begin + 2)));
-    std::string out;
-    size_t start = 0;
-    bool firstLine = true;
-    while (start <= inner.size()) {
-      size_t stop = inner.find('\n', start);
-      if (stop == std::string::npos) {
-        stop = inner.size();
-      }
-      std::string_view part(inner.data() + start, stop - start);
-      while (!part.empty() && (isSpace(part.front()) || part.front() == '*')) {
-        part.remove_prefix(1);
-      }
-      while (!part.empty() && (isSpace(part.back()) || part.back() == '\r')) {
-        part.remove_suffix(1);
-      }
-      if (!part.empty() || firstLine) {
-        if (!firstLine) {
-          out += (crlf ? "\r\n" : "\n") + indent;
-        }
-        out += part.empty() ? "#" : "# " + std::string(part);
-        firstLine = false;
-      }
-      start = stop + 1;
-    }
-    addFix(d, "Write it as a '#' comment", TextRange{begin, end}, std::move(out));
+    addFix(d, "Write it as a '#' comment", TextRange{begin, end},
+           hashComments(text_.substr(begin + 2, end - 2 - (begin + 2)),
+                        text_.substr(line.begin, begin - line.begin), "*", KeepFirstLine::Yes));
   }
-  for (uint32_t i = begin + 2; i < end;) {
-    const uint32_t n = byteAt(i) < 0x80 ? 1 : utf8SequenceLength(text_, i);
-    i = n == 0 ? invalidUtf8(i) : i + n;
-  }
+  invalidUtf8In(begin + 2, end);
   pos_ = end;
 }
 
@@ -354,10 +365,7 @@ bool Lexer::tripleQuoted() {
   }
   const bool restOfLineEmpty =
       after == size_ || text_[after] == '\n' || text_[after] == '\r' || text_[after] == '#';
-  for (uint32_t i = begin + 3; i < end;) {
-    const uint32_t n = byteAt(i) < 0x80 ? 1 : utf8SequenceLength(text_, i);
-    i = n == 0 ? invalidUtf8(i) : i + n;
-  }
+  invalidUtf8In(begin + 3, end);
   if (!lineHasToken_ && restOfLineEmpty) {
     // A docstring: text on lines of its own. It is a comment the Python way.
     Diagnostic* d = report(codes::ForeignComment, TextRange{begin, end},
@@ -367,33 +375,9 @@ bool Lexer::tripleQuoted() {
                            "write comments with '#' at the start of each line");
     if (close != std::string_view::npos) {
       const TextRange line = wholeLine(begin);
-      const std::string indent(text_.substr(line.begin, begin - line.begin));
-      const bool crlf = contents.find('\r') != std::string_view::npos;
-      std::string out;
-      size_t start = 0;
-      bool firstLine = true;
-      while (start <= contents.size()) {
-        size_t stop = contents.find('\n', start);
-        if (stop == std::string_view::npos) {
-          stop = contents.size();
-        }
-        std::string_view part = contents.substr(start, stop - start);
-        while (!part.empty() && isSpace(part.front())) {
-          part.remove_prefix(1);
-        }
-        while (!part.empty() && (isSpace(part.back()) || part.back() == '\r')) {
-          part.remove_suffix(1);
-        }
-        if (!part.empty()) {
-          if (!firstLine) {
-            out += (crlf ? "\r\n" : "\n") + indent;
-          }
-          out += "# " + std::string(part);
-          firstLine = false;
-        }
-        start = stop + 1;
-      }
-      addFix(d, "Write it as a '#' comment", TextRange{begin, end}, out.empty() ? "#" : out);
+      addFix(d, "Write it as a '#' comment", TextRange{begin, end},
+             hashComments(contents, text_.substr(line.begin, begin - line.begin), "",
+                          KeepFirstLine::No));
     }
     pos_ = end;
     return true;

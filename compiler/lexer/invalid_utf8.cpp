@@ -41,4 +41,11 @@ uint32_t Lexer::invalidUtf8(uint32_t begin) {
   return p;
 }
 
+void Lexer::invalidUtf8In(uint32_t begin, uint32_t end) {
+  for (uint32_t i = begin; i < end;) {
+    const uint32_t n = byteAt(i) < 0x80 ? 1 : utf8SequenceLength(text_, i);
+    i = n == 0 ? invalidUtf8(i) : i + n;
+  }
+}
+
 } // namespace rcl::lexer_detail

@@ -123,6 +123,10 @@ private:
   bool curlyQuotedString(uint32_t begin, uint32_t length, char family);
   /// Reports the maximal run of invalid UTF-8 at `begin`; returns the offset after it.
   [[gnu::noinline]] uint32_t invalidUtf8(uint32_t begin);
+  /// Reports every run of invalid UTF-8 in [begin, end): inside text the lexer reads on from
+  /// (a string in curly quotes or backticks, a C comment, a docstring) it is its own error, as
+  /// it is in a normal string.
+  void invalidUtf8In(uint32_t begin, uint32_t end);
   void finish();
 
   // Text from other languages (foreign_syntax.cpp).
