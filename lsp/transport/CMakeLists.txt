@@ -10,6 +10,7 @@ add_library(rcl_lsp_transport STATIC
   nesting_depth.cpp
   lone_surrogates.cpp
   json_rpc.cpp
+  framing_transport.cpp
   stream_transport.cpp)
 target_include_directories(rcl_lsp_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # Only json_rpc.cpp includes the full JSON library; the headers use <nlohmann/json_fwd.hpp>.

@@ -25,24 +25,7 @@ StreamTransport::StreamTransport(std::istream& in, std::ostream& out, Logger& lo
 
 StreamTransport::~StreamTransport() = default;
 
-void StreamTransport::notify(std::string_view method, const Json& params) {
-  writeFrame(notificationBody(method, params));
-}
-
-void StreamTransport::call(std::string_view method, const Json& params, const Json& id) {
-  writeFrame(callBody(method, params, id));
-}
-
-void StreamTransport::reply(const Json& id, const Json& result) {
-  writeFrame(resultBody(id, result));
-}
-
-void StreamTransport::sendError(const Json& id, ErrorCode code, std::string_view message,
-                                const Json* data) {
-  writeFrame(errorBody(id, code, message, data));
-}
-
-void StreamTransport::writeFrame(const std::string& body) {
+void StreamTransport::writeBody(const std::string& body) {
   const std::string header = "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n";
   std::lock_guard lock(writeMutex_);
   out_.write(header.data(), static_cast<std::streamsize>(header.size()));
@@ -61,10 +44,10 @@ LoopExit StreamTransport::loop(MessageHandler& handler) {
       log_.info("transport: end of input");
       return LoopExit::EndOfInput;
     case ReadEvent::Kind::Oversized:
-      writeFrame(errorBodyWithoutId(
-          ErrorCode::InvalidRequest,
-          "message of " + std::to_string(event.declaredBytes) + " bytes exceeds the limit of " +
-              std::to_string(options_.limits.maxMessageBytes) + " bytes"));
+      writeBody(errorBodyWithoutId(ErrorCode::InvalidRequest,
+                                   "message of " + std::to_string(event.declaredBytes) +
+                                       " bytes exceeds the limit of " +
+                                       std::to_string(options_.limits.maxMessageBytes) + " bytes"));
       break;
     case ReadEvent::Kind::Message:
       if (!dispatchMessage(event.body, handler, *this, log_, options_.maxNestingDepth)) {

@@ -1,7 +1,7 @@
 #pragma once
 
+#include "transport/framing_transport.h"
 #include "transport/message_reader.h"
-#include "transport/transport.h"
 
 #include <atomic>
 #include <cstddef>
@@ -28,24 +28,19 @@ struct TransportOptions {
 
 // JSON-RPC over a pair of streams (stdin/stdout through FdInputBuffer/FdOutputBuffer, or string
 // streams in tests). Output is always Content-Length framed, whatever the input style.
-class StreamTransport final : public Transport {
+class StreamTransport final : public FramingTransport {
 public:
   // The streams and the logger must outlive the transport.
   StreamTransport(std::istream& in, std::ostream& out, Logger& log, TransportOptions options = {});
   ~StreamTransport() override;
 
-  void notify(std::string_view method, const Json& params) override;
-  void call(std::string_view method, const Json& params, const Json& id) override;
-  void reply(const Json& id, const Json& result) override;
   LoopExit loop(MessageHandler& handler) override;
 
   // Framing problems the reader recovered from (each was logged).
   std::size_t framingErrors() const { return reader_->errorCount(); }
 
 private:
-  void sendError(const Json& id, ErrorCode code, std::string_view message,
-                 const Json* data) override;
-  void writeFrame(const std::string& body);
+  void writeBody(const std::string& body) override;
 
   std::ostream& out_;
   Logger& log_;

@@ -13,24 +13,7 @@ LineTransport::LineTransport(std::istream& in, std::ostream& out, Logger& log,
     : bytes_(*in.rdbuf()), out_(out), log_(log), maxLineBytes_(maxLineBytes),
       maxNestingDepth_(maxNestingDepth) {}
 
-void LineTransport::notify(std::string_view method, const Json& params) {
-  writeLine(notificationBody(method, params));
-}
-
-void LineTransport::call(std::string_view method, const Json& params, const Json& id) {
-  writeLine(callBody(method, params, id));
-}
-
-void LineTransport::reply(const Json& id, const Json& result) {
-  writeLine(resultBody(id, result));
-}
-
-void LineTransport::sendError(const Json& id, ErrorCode code, std::string_view message,
-                              const Json* data) {
-  writeLine(errorBody(id, code, message, data));
-}
-
-void LineTransport::writeLine(const std::string& body) {
+void LineTransport::writeBody(const std::string& body) {
   // The bodies are compact JSON: strings escape their newlines, so one body is one line.
   std::lock_guard lock(writeMutex_);
   out_.write(body.data(), static_cast<std::streamsize>(body.size()));
@@ -50,7 +33,7 @@ LoopExit LineTransport::loop(MessageHandler& handler) {
       return LoopExit::EndOfInput;
     }
     if (status == ByteReader::LineStatus::TooLong) {
-      writeLine(
+      writeBody(
           errorBodyWithoutId(ErrorCode::InvalidRequest,
                              "message longer than " + std::to_string(maxLineBytes_) + " bytes"));
       continue;
