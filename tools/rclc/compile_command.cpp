@@ -4,6 +4,7 @@
 // format and the status is 1, and no output is written. Warnings do not block: they are
 // printed to standard error and the module is still written. I/O errors exit 2.
 #include "cli/cli.h"
+#include "cli/output_file.h"
 #include "codegen/python_emitter.h"
 #include "diagnostics/render.h"
 #include "pipeline/compilation.h"
@@ -31,17 +32,6 @@ struct CompileCommandOptions {
   bool noWarnings = false;
 };
 
-bool writeDirectly(const std::string& path, const std::string& text, std::string& problem) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  out.flush();
-  if (!out) {
-    problem = "cannot write '" + path + "': " + std::strerror(errno);
-    return false;
-  }
-  return true;
-}
-
 /// Writes `text` to `path` through a temporary file beside it, so a failed write never leaves
 /// a half-written module where the robot would pick it up. A path that exists and is not a
 /// plain regular file is written directly: a symbolic link (renaming over it would replace
@@ -57,7 +47,7 @@ bool writeFile(const std::string& path, const std::string& text, std::string& pr
       problem = "cannot write '" + path + "': it is a directory";
       return false;
     }
-    return writeDirectly(path, text, problem);
+    return cli::writeOutputFile(path, text, problem);
   }
   const std::string temporary = path + ".tmp";
   {

@@ -7,7 +7,6 @@ add_library(rcl_picture STATIC
   shapes.cpp
   layers.cpp
   legend.cpp
-  picture_input.cpp
-  output_file.cpp)
+  picture_input.cpp)
 target_include_directories(rcl_picture PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(rcl_picture PUBLIC rcl_runtime rcl_world)

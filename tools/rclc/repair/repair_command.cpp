@@ -3,7 +3,7 @@
 // Progress goes to stderr, the passing program to stdout.
 #include "rclc/repair/repair_command.h"
 
-#include "picture/output_file.h"
+#include "cli/output_file.h"
 #include "rclc/world_input.h"
 #include "repair/chat_client.h"
 #include "repair/repair_log.h"
@@ -37,7 +37,7 @@ int runRepair(const RepairCommandOptions& given) {
     std::string error;
     const verifier::RepairLogHeader header{options.task, options.chat.endpoint, options.chat.model,
                                            options.maxIterations};
-    if (!verifier::writeOutputFile(options.log, verifier::repairLogJson(header, result), error)) {
+    if (!cli::writeOutputFile(options.log, verifier::repairLogJson(header, result), error)) {
       std::cerr << "rclc: " << error << "\n";
       return 2;
     }

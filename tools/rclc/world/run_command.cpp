@@ -4,8 +4,8 @@
 #include "api/closed_loop.h"
 #include "api/verification_json.h"
 #include "cli/cli.h"
+#include "cli/output_file.h"
 #include "diagnostics/render.h"
-#include "picture/output_file.h"
 #include "picture/picture.h"
 #include "picture/picture_input.h"
 #include "rclc/world/world_commands.h"
@@ -33,7 +33,7 @@ bool writePicture(const RunCommandOptions& options, const Compilation& compilati
   }
   picture.objects = verifier::pictureObjects(world, report.final);
   std::string error;
-  if (!verifier::writeOutputFile(
+  if (!cli::writeOutputFile(
           options.svg, verifier::renderVerificationSvg(world, report.final.map, picture), error)) {
     std::cerr << "rclc: " << error << "\n";
     return false;

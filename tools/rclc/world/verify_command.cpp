@@ -5,8 +5,8 @@
 #include "api/verification_json.h"
 #include "api/verify.h"
 #include "cli/cli.h"
+#include "cli/output_file.h"
 #include "diagnostics/render.h"
-#include "picture/output_file.h"
 #include "picture/picture_input.h"
 #include "rclc/world/world_commands.h"
 #include "rclc/world_input.h"
@@ -75,8 +75,8 @@ int runVerify(const VerifyCommandOptions& options) {
         world, compilation.source(), result,
         compilation.source().path() + ": " + std::string(verifier::toString(result.status)));
     std::string error;
-    if (!verifier::writeOutputFile(
-            options.svg, verifier::renderVerificationSvg(world, world.map, picture), error)) {
+    if (!cli::writeOutputFile(options.svg,
+                              verifier::renderVerificationSvg(world, world.map, picture), error)) {
       std::cerr << "rclc: " << error << "\n";
       return 2;
     }

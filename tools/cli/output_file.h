@@ -3,9 +3,9 @@
 #include <string>
 #include <string_view>
 
-namespace rcl::verifier {
+namespace rcl::cli {
 
 /// Writes `text` to `path`; false with `error` set ("cannot write 'out.svg': Permission denied").
 bool writeOutputFile(const std::string& path, std::string_view text, std::string& error);
 
-} // namespace rcl::verifier
+} // namespace rcl::cli

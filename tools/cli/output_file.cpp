@@ -1,11 +1,11 @@
-#include "picture/output_file.h"
+#include "cli/output_file.h"
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <iostream>
 
-namespace rcl::verifier {
+namespace rcl::cli {
 
 bool writeOutputFile(const std::string& path, std::string_view text, std::string& error) {
   if (path == "-") {
@@ -29,4 +29,4 @@ bool writeOutputFile(const std::string& path, std::string_view text, std::string
   return true;
 }
 
-} // namespace rcl::verifier
+} // namespace rcl::cli
