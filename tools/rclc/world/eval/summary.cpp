@@ -195,21 +195,23 @@ std::string alignedTable(const std::vector<std::vector<std::string>>& rows,
 } // namespace
 
 void EvalCounts::add(const EvalCounts& o) {
-  programs += o.programs;
-  passedFirstTime += o.passedFirstTime;
-  lexical += o.lexical;
-  syntax += o.syntax;
-  semantic += o.semantic;
-  runtime += o.runtime;
+  // Every counter, in one list: a counter added to EvalCounts and left out here would make a
+  // --merge of shards disagree with the run it came from.
+  static constexpr size_t EvalCounts::*kCounters[] = {
+      &EvalCounts::programs, &EvalCounts::passedFirstTime, &EvalCounts::lexical,
+      &EvalCounts::syntax,   &EvalCounts::semantic,        &EvalCounts::runtime,
+      &EvalCounts::stuck,    &EvalCounts::notEvaluated,    &EvalCounts::suspended,
+      &EvalCounts::explored, &EvalCounts::completed,       &EvalCounts::collisions};
+  static_assert(sizeof(kCounters) / sizeof(kCounters[0]) * sizeof(size_t) +
+                        sizeof(std::map<std::string, size_t>) ==
+                    sizeof(EvalCounts),
+                "kCounters names every counter of EvalCounts");
+  for (const auto counter : kCounters) {
+    this->*counter += o.*counter;
+  }
   for (const auto& [code, n] : o.runtimeByCode) {
     runtimeByCode[code] += n;
   }
-  stuck += o.stuck;
-  notEvaluated += o.notEvaluated;
-  suspended += o.suspended;
-  explored += o.explored;
-  completed += o.completed;
-  collisions += o.collisions;
 }
 
 void EvalSummary::add(const nlohmann::ordered_json& record) {
