@@ -25,7 +25,8 @@ GROUP[main]="nlohmann-json3-dev libyaml-cpp-dev libcli11-dev
   libcurl4-openssl-dev"
 # librsvg2-bin renders the verification pictures to PNG in their test (tests/unit/verifier_picture);
 # nodejs runs the LSP client test (tests/lsp_client); re2c the lexer benchmark's comparison scanner.
-GROUP[tests]="libgtest-dev libgmock-dev libbenchmark-dev re2c graphviz librsvg2-bin nodejs"
+# zsh loads the packaged zsh completion in its test (tests/install/zsh_completion.py).
+GROUP[tests]="libgtest-dev libgmock-dev libbenchmark-dev re2c graphviz librsvg2-bin nodejs zsh"
 # editor clients (editor-clients/): the editors their tests drive, Chromium for code-server, what
 # the grammar generator reads YAML with, what code-server's native modules build with.
 GROUP[editors]="neovim emacs-nox elpa-eglot chromium nodejs python3-yaml libkrb5-dev ripgrep"

@@ -22,3 +22,11 @@ if(RCL_DPKG)
 else()
   message(STATUS "install/package_deb: not registered, dpkg is missing (not a Debian system?)")
 endif()
+
+# The zsh completion the package installs (packaging/: target rcl-cli-docs, in ALL, writes it)
+# completes subcommands, options and values in a real interactive zsh on a pseudo-terminal.
+# zsh comes with the tests group of .ci/install-deps.sh; without it the test fails and says so.
+add_test(NAME install/zsh_completion
+         COMMAND ${RCL_INSTALL_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/zsh_completion.py
+                 ${CMAKE_BINARY_DIR}/packaging/cli-docs/zsh ${RCL_BUILD_BINDIR})
+set_tests_properties(install/zsh_completion PROPERTIES TIMEOUT 120)

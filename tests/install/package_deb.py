@@ -9,7 +9,8 @@ from that root alone
     passes the corrected one (exit 0); `rclc verify` runs through the installed part;
   - the installed rcl-lsp answers an `initialize` request with its capabilities and name, links
     its diagnostics' codes to the packaged docs/diagnostics.md, and shuts down cleanly;
-  - the installed bash completion completes subcommands, options and option values;
+  - the installed bash completion completes subcommands, options and option values
+    (the zsh one is loaded in a real zsh by zsh_completion.py, ctest install/zsh_completion);
   - every man page renders without a warning (groff via man, when installed).
 Run: package_deb.py CPACK BUILD_DIR SOURCE_DIR CMAKE WITH_VSIX (1: build target rcl-package-vsix
 first, and the package must hold it)"""
