@@ -7,7 +7,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash .ci/install-deps.sh build main
-RCL_BUILD_TARGETS="rclc rcl-lsp" bash .ci/build.sh -DRCL_BUILD_TESTS=OFF -DRCL_BUILD_BENCHMARKS=OFF
+# Release at -O2 (the optimisation the tests run at) but without debug information: on a machine
+# without a ccache this cuts about a fifth of the build's CPU (docs/hardening.md, "Cost"). The test
+# command builds RelWithDebInfo, so it reconfigures the same build directory and rebuilds.
+RCL_BUILD_TYPE="${RCL_BUILD_TYPE:-Release}" RCL_BUILD_TARGETS="rclc rcl-lsp" bash .ci/build.sh \
+  -DRCL_BUILD_TESTS=OFF -DRCL_BUILD_BENCHMARKS=OFF -DCMAKE_CXX_FLAGS_RELEASE="-O2 -DNDEBUG"
 RCLC="${RCL_BUILD_DIR:-build}/bin/rclc"
 PROGRAM=examples/programs/fetch_bottle_llm.rcl
 
