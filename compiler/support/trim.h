@@ -8,11 +8,12 @@
 
 namespace rcl {
 
-/// `text` without the characters of `blanks` at its start and end.
+/// `text` without the characters of `blanks` at its start and end: always a view into `text`
+/// (all blank: the empty view at its end, never a null one), so callers may take offsets from it.
 inline std::string_view trimmed(std::string_view text, std::string_view blanks) {
   const std::size_t begin = text.find_first_not_of(blanks);
   if (begin == std::string_view::npos) {
-    return {};
+    return text.substr(text.size());
   }
   return text.substr(begin, text.find_last_not_of(blanks) - begin + 1);
 }
