@@ -1,8 +1,13 @@
 #include "api/closed_loop.h"
 
+#include "runtime/runtime_diagnostics.h"
 #include "runtime/segment_python.h"
 #include "runtime/verifier.h"
 #include "support/enum_names.h"
+#include "support/number_format.h"
+
+#include <cmath>
+#include <numbers>
 
 namespace rcl::verifier {
 
@@ -21,7 +26,33 @@ bool madeNoProgress(const VerificationResult& result, const ExecutionReport& exe
          result.suspendedAt->pendingQueries.empty();
 }
 
+/// The command as written, on one line, without its `;`.
+std::string commandText(const SourceText& source, TextRange range) {
+  std::string text(source.text().substr(range.begin, range.end - range.begin));
+  if (const size_t end = text.find('\n'); end != std::string::npos) {
+    text.resize(end);
+  }
+  while (!text.empty() && (text.back() == ';' || text.back() == ' ' || text.back() == '\r')) {
+    text.pop_back();
+  }
+  return text;
+}
+
 } // namespace
+
+std::string describeEnvironmentChange(const SourceText& source, const EnvironmentChange& change,
+                                      size_t round) {
+  const std::string moved =
+      change.driven > 0 || change.turned <= 0
+          ? formatMetres(change.driven) + " m"
+          : formatNumber(std::round(change.turned * 180 / std::numbers::pi)) + "°";
+  return "environment changed at line " +
+         std::to_string(source.lineColumn(change.instruction.begin).line) + " (round " +
+         std::to_string(round) + "): `" + commandText(source, change.instruction) + "`" +
+         (change.step ? "" : " (exploring toward it)") + " stopped after " + moved +
+         ", an obstacle the map showed as free at " +
+         formatPoint(change.obstacle.x, change.obstacle.y) + "; re-verifying on the updated map";
+}
 
 LoopReport runClosedLoop(const Compilation& compilation, const World& world,
                          const LoopOptions& options) {
@@ -34,18 +65,30 @@ LoopReport runClosedLoop(const Compilation& compilation, const World& world,
   } else {
     RuntimeVerifier verifier(compilation, world, options.verify);
     bool ended = false;
+    std::optional<EnvironmentChange> changed; // the last round's stop, if any
     for (int r = 0; r < options.maxRounds && !ended; ++r) {
       const RuntimeData before = simulator.runtimeData();
       LoopRound round;
-      round.result = r == 0 ? verifier.verify(before) : verifier.resume(before);
+      if (r == 0) {
+        round.result = verifier.verify(before);
+      } else if (changed && changed->step) {
+        round.result = verifier.resumeFrom(*changed->step, before);
+      } else {
+        round.result = verifier.resume(before); // an exploration drive stopped: the same wait
+      }
       const CodegenResult python = segmentPython(compilation, round.result.verified, before);
       round.python = python.ok() ? python.python : "# not generated: " + python.error->message;
+      round.execution = simulator.execute(round.result);
+      changed = round.execution.environmentChange;
+      if (changed) { // verify again from the stop; this pass's verdict is void
+        report.rounds.push_back(std::move(round));
+        continue;
+      }
       for (const Diagnostic& d : round.result.diagnostics) {
         if (d.severity == Severity::Error) {
           report.diagnostics.push_back(d);
         }
       }
-      round.execution = simulator.execute(round.result);
       const VerificationStatus status = round.result.status;
       const bool stuck =
           status == VerificationStatus::Suspended && madeNoProgress(round.result, round.execution);
@@ -76,6 +119,7 @@ LoopReport runClosedLoop(const Compilation& compilation, const World& world,
   }
   sortDiagnostics(report.diagnostics);
   report.collisions = simulator.collisions();
+  report.environmentChanges = simulator.environmentChanges();
   report.final = simulator.runtimeData();
   return report;
 }

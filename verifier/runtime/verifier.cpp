@@ -4,6 +4,9 @@
 #include "runtime/runtime_diagnostics.h"
 #include "support/enum_names.h"
 
+#include <algorithm>
+#include <stdexcept>
+
 namespace rcl::verifier {
 
 std::string_view toString(VerificationStatus status) {
@@ -70,6 +73,17 @@ VerificationResult RuntimeVerifier::resume(RuntimeData data) {
   return walk(std::move(data));
 }
 
+VerificationResult RuntimeVerifier::resumeFrom(size_t step, RuntimeData data) {
+  const auto at = std::find_if(commandCursors_.begin(), commandCursors_.end(),
+                               [step](const auto& entry) { return entry.first == step; });
+  if (at == commandCursors_.end()) {
+    throw std::invalid_argument("resumeFrom: step " + std::to_string(step) +
+                                " is no verified command of the last pass");
+  }
+  *cursor_ = at->second;
+  return walk(std::move(data));
+}
+
 namespace {
 
 /// The ForHead node a ForInit instruction's loop starts at: the Next successor of its block.
@@ -96,6 +110,7 @@ VerificationResult RuntimeVerifier::walk(RuntimeData data) {
   const ControlFlowGraph& cfg = compilation_.cfg();
   const SourceText& source = compilation_.source();
   Cursor& at = *cursor_;
+  commandCursors_.clear();
   VerificationResult result;
   result.state = std::move(data);
   RuntimeData& d = result.state;
@@ -210,6 +225,7 @@ VerificationResult RuntimeVerifier::walk(RuntimeData data) {
 
         switch (outcome.verdict) {
         case CheckOutcome::Verdict::Verified:
+          commandCursors_.emplace_back(result.verified.size(), at); // still before the command
           result.verified.push_back(
               VerifiedStep{statement, false, {}, {}, statement->range, std::move(outcome.path)});
           break;

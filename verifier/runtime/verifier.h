@@ -34,6 +34,8 @@
 
 #include <memory>
 #include <unordered_map>
+#include <utility>
+#include <vector>
 
 namespace rcl::verifier {
 
@@ -51,6 +53,12 @@ public:
   /// (the robot has run the verified steps and any exploration step). After Complete or Error
   /// there is nothing to resume: it returns the same status with no steps.
   VerificationResult resume(RuntimeData data);
+  /// Goes back to verified step `step` of the last pass, a command the robot did not finish
+  /// (a changed environment stopped its motion: simulator/simulator.h), and verifies from
+  /// there again with the runtime data execution reported: that command as written, from where
+  /// the robot stands, on the updated map, and everything after it. `step` must index a
+  /// command of the last pass's `verified`.
+  VerificationResult resumeFrom(size_t step, RuntimeData data);
 
   bool finished() const;
 
@@ -65,6 +73,9 @@ private:
   const World& world_;
   VerifyOptions options_;
   std::unique_ptr<Cursor> cursor_;
+  /// The cursor before each verified command of the last pass, by its index in `verified`:
+  /// where resumeFrom() goes back to.
+  std::vector<std::pair<size_t, Cursor>> commandCursors_;
 };
 
 /// One pass from the world's start state of an error-free program (verifier/api/verify.h's

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <span>
 
 namespace rcl::verifier {
 
@@ -167,6 +168,14 @@ bool Simulator::recordTruthHit(const SweepResult& sweep, const std::string& moti
   if (!hitsTruth(sweep)) {
     return false;
   }
+  // What the map the motion was proved on shows at the first contact decides whose fault it
+  // is: free there, the world moved; anything else, the verifier passed what it knew blocked.
+  const std::optional<Cell> cell = provedOn_.worldToCell(sweep.contact);
+  if (sweep.verdict == SweepResult::Verdict::Collision && cell &&
+      provedOn_[*cell] == OccupancyGrid::kFree) {
+    pendingStop_ = sweep.contact;
+    return true;
+  }
   ++collisions_;
   report.collisions.push_back(motion + " hits the truth map at " +
                               formatPoint(sweep.contact.x, sweep.contact.y) + after);
@@ -179,15 +188,52 @@ void Simulator::endMotion(const SweepResult& sweep, ExecutionReport& report) {
   pose_ = hitsTruth(sweep) ? sweep.lastFree : sweep.end;
   report.trajectory.push_back(pose_);
   reveal(report);
+  if (pendingStop_) {
+    stopForChangedEnvironment(*pendingStop_, report);
+  }
+}
+
+void Simulator::stopForChangedEnvironment(Point2 obstacle, ExecutionReport& report) {
+  pendingStop_.reset();
+  // The scan from the stop normally shows the obstacle (it stands right ahead, well within any
+  // LiDAR's range). Should it not reach the contact cell, the stop itself is the news: without
+  // the cell the next pass would plan through it again.
+  if (const auto cell = map_.worldToCell(obstacle);
+      cell && map_[*cell] < OccupancyGrid::kOccupied) {
+    map_.set(*cell, world_.truth[*cell]);
+    ++report.cellsRevealed;
+  }
+  // What the motion's scans, on the way and at the stop, changed on the map it was proved on.
+  const std::span<const std::int8_t> now = map_.cells();
+  const std::span<const std::int8_t> proved = provedOn_.cells();
+  size_t seen = 0;
+  for (size_t i = 0; i < now.size() && i < proved.size(); ++i) {
+    seen += now[i] != proved[i] ? 1 : 0;
+  }
+  EnvironmentChange change;
+  change.step = currentStep_;
+  change.instruction = currentInstruction_;
+  change.driven = driven_;
+  change.turned = turned_;
+  change.obstacle = obstacle;
+  change.stoppedAt = pose_;
+  change.cellsSeen = seen;
+  report.environmentChange = change;
+  ++environmentChanges_;
+  halted_ = true;
 }
 
 void Simulator::moveStraight(double signedDistance, ExecutionReport& report) {
+  if (halted_) {
+    return;
+  }
   const Footprint& footprint = world_.robot.paddedFootprint;
   const SweepResult sweep =
       sweepStraight(world_.truth, footprint, pose_, signedDistance, Belief::Optimistic);
   const bool hit = recordTruthHit(sweep, "a motion from " + formatPoint(pose_.x, pose_.y),
                                   " after " + formatMetres(sweep.safeAmount) + " m", report);
   const double travelled = hit ? sweep.safeAmount : std::abs(signedDistance);
+  driven_ += travelled;
   // Scan on the way: the LiDAR sees while the robot drives.
   const double sign = signedDistance < 0 ? -1 : 1;
   const Pose2D start = pose_;
@@ -199,12 +245,16 @@ void Simulator::moveStraight(double signedDistance, ExecutionReport& report) {
   endMotion(sweep, report);
 }
 
-void Simulator::turn(double signedAngle, ExecutionReport& report) {
+bool Simulator::turn(double signedAngle, ExecutionReport& report) {
+  if (halted_) {
+    return true;
+  }
   const Footprint& footprint = world_.robot.paddedFootprint;
   const SweepResult sweep =
       sweepRotation(world_.truth, footprint, pose_, signedAngle, Belief::Optimistic);
   const bool hit = recordTruthHit(sweep, "a turn at " + formatPoint(pose_.x, pose_.y), "", report);
   const double amount = hit ? sweep.safeAmount : std::abs(signedAngle);
+  turned_ += amount;
   const double sign = signedAngle < 0 ? -1 : 1;
   const double start = pose_.yaw;
   for (double a = kScanEveryTurn; a < amount; a += kScanEveryTurn) {
@@ -212,6 +262,7 @@ void Simulator::turn(double signedAngle, ExecutionReport& report) {
     reveal(report);
   }
   endMotion(sweep, report);
+  return hit;
 }
 
 void Simulator::driveAlong(const std::vector<Pose2D>& path, ExecutionReport& report) {
@@ -219,6 +270,9 @@ void Simulator::driveAlong(const std::vector<Pose2D>& path, ExecutionReport& rep
   // in place) or a yaw (a straight move at that yaw, which may be sideways in a tight spot).
   // Each leg drives to the next position at the current yaw, then turns to the next yaw the
   // shorter way (turnBetween), exactly as the planner proved it.
+  if (halted_) {
+    return;
+  }
   const Footprint& footprint = world_.robot.paddedFootprint;
   for (size_t i = 1; i < path.size(); ++i) {
     const Pose2D& next = path[i];
@@ -228,9 +282,11 @@ void Simulator::driveAlong(const std::vector<Pose2D>& path, ExecutionReport& rep
           sweepSegment(world_.truth, footprint, pose_, {next.x, next.y}, Belief::Optimistic);
       if (recordTruthHit(sweep, "a planned path leg from " + formatPoint(pose_.x, pose_.y), "",
                          report)) {
+        driven_ += sweep.safeAmount;
         endMotion(sweep, report);
         return; // the robot stops at the obstacle
       }
+      driven_ += length;
       sinceScan_ += length;
       pose_ = Pose2D{next.x, next.y, pose_.yaw};
       report.trajectory.push_back(pose_);
@@ -239,12 +295,8 @@ void Simulator::driveAlong(const std::vector<Pose2D>& path, ExecutionReport& rep
       }
     }
     const double delta = turnBetween(pose_.yaw, next.yaw);
-    if (std::abs(delta) > 1e-9) {
-      const size_t before = collisions_;
-      turn(delta, report);
-      if (collisions_ != before) {
-        return; // the robot stopped short of the obstacle
-      }
+    if (std::abs(delta) > 1e-9 && turn(delta, report)) {
+      return; // the robot stopped short of the obstacle
     }
     pose_ = next;
   }
@@ -252,6 +304,7 @@ void Simulator::driveAlong(const std::vector<Pose2D>& path, ExecutionReport& rep
 }
 
 void Simulator::driveTo(const Pose2D& target, ExecutionReport& report) {
+  provedOn_ = map_; // the drive is planned on the map as revealed so far
   const PlanResult plan = planPath(map_, world_.robot.paddedFootprint, pose_, target);
   if (plan.verdict == PlanResult::Verdict::Reachable && !plan.path.empty()) {
     driveAlong(plan.path, report);
@@ -291,11 +344,22 @@ ExecutionReport Simulator::execute(const VerificationResult& result) {
   ExecutionReport report;
   report.trajectory.push_back(pose_);
   pendingAnswers_.clear();
-  for (const VerifiedStep& step : result.verified) {
-    executeStep(step, report);
+  halted_ = false;
+  provedOn_ = map_; // what the verifier was handed (runtimeData()) and proved the steps on
+  for (size_t i = 0; i < result.verified.size() && !halted_; ++i) {
+    currentStep_ = i;
+    currentInstruction_ = result.verified[i].range;
+    driven_ = turned_ = 0;
+    executeStep(result.verified[i], report);
   }
-  for (const ExplorationStep& step : result.explore) {
-    driveTo(step.target, report);
+  for (size_t i = 0; i < result.explore.size() && !halted_; ++i) {
+    currentStep_.reset();
+    currentInstruction_ = result.explore[i].instruction;
+    driven_ = turned_ = 0;
+    driveTo(result.explore[i].target, report);
+  }
+  if (halted_) {
+    return report; // the rest was proved on a map the world no longer matches
   }
   if (result.suspendedAt) {
     for (const Node* query : result.suspendedAt->pendingQueries) {
