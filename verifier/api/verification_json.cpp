@@ -3,6 +3,7 @@
 #include "diagnostics/render_json.h"
 
 #include <cmath>
+#include <numbers>
 
 namespace rcl::verifier {
 
@@ -67,7 +68,29 @@ Json robot(const RuntimeData& state) {
   return robot;
 }
 
-Json round(const SourceText& source, const LoopRound& round) {
+/// A motion stopped for a changed environment, or null.
+Json environmentChange(const SourceText& source, const LoopRound& round, size_t number) {
+  const std::optional<EnvironmentChange>& change = round.execution.environmentChange;
+  if (!change) {
+    return nullptr;
+  }
+  const LineColumn at = source.lineColumn(change->instruction.begin);
+  Json out;
+  out["line"] = at.line;
+  out["column"] = at.column;
+  out["exploring"] = !change->step.has_value();
+  out["driven"] = rounded(change->driven);
+  out["turned"] = rounded(change->turned * 180 / std::numbers::pi, 10);
+  out["obstacle"] = {{"x", rounded(change->obstacle.x)}, {"y", rounded(change->obstacle.y)}};
+  out["stoppedAt"] = {{"x", rounded(change->stoppedAt.x)},
+                      {"y", rounded(change->stoppedAt.y)},
+                      {"yaw", rounded(normalizedDegrees(change->stoppedAt.yaw), 10)}};
+  out["cellsSeen"] = change->cellsSeen;
+  out["message"] = describeEnvironmentChange(source, *change, number);
+  return out;
+}
+
+Json round(const SourceText& source, const LoopRound& round, size_t number) {
   Json out;
   out["verified"] = verifiedLines(source, round.result);
   out["python"] = round.python;
@@ -75,6 +98,7 @@ Json round(const SourceText& source, const LoopRound& round) {
   out["suspendedAt"] = suspension(source, round.result);
   out["said"] = round.execution.said;
   out["revealedObjects"] = round.execution.revealedObjects;
+  out["environmentChanged"] = environmentChange(source, round, number);
   return out;
 }
 
@@ -100,11 +124,12 @@ Json closedLoopJson(const Compilation& compilation, const LoopReport& report) {
     out["reason"] = report.reason;
   }
   Json rounds = Json::array();
-  for (const LoopRound& r : report.rounds) {
-    rounds.push_back(round(source, r));
+  for (size_t r = 0; r < report.rounds.size(); ++r) {
+    rounds.push_back(round(source, report.rounds[r], r + 1));
   }
   out["rounds"] = std::move(rounds);
   out["collisions"] = report.collisions;
+  out["environmentChanges"] = report.environmentChanges;
   out["diagnostics"] = diagnosticList(source, report.diagnostics);
   out["robot"] = robot(report.final);
   return out;

@@ -17,7 +17,8 @@ nlohmann::ordered_json verificationJson(const Compilation& compilation,
                                         const VerificationResult& result);
 
 /// {"status", "reason"?, "rounds": [{"verified", "python", "explore", "suspendedAt", "said",
-/// "revealedObjects"}], "collisions", "diagnostics", "robot"} of a closed loop.
+/// "revealedObjects", "environmentChanged"}], "collisions", "environmentChanges", "diagnostics",
+/// "robot"} of a closed loop.
 nlohmann::ordered_json closedLoopJson(const Compilation& compilation, const LoopReport& report);
 
 /// A JSON document as the tools print it: indented by 2, ending in a newline.
