@@ -69,6 +69,12 @@ void printHuman(const RunCommandOptions& options, const Compilation& compilation
     for (const std::string& c : round.execution.collisions) {
       std::cout << "  VERIFIER SOUNDNESS BUG: " << c << "\n";
     }
+    if (round.execution.environmentChange) {
+      std::cout << "  "
+                << verifier::describeEnvironmentChange(source, *round.execution.environmentChange,
+                                                       i + 1)
+                << "\n";
+    }
   }
   if (!report.diagnostics.empty()) {
     HumanRenderOptions human;
@@ -80,6 +86,9 @@ void printHuman(const RunCommandOptions& options, const Compilation& compilation
   std::cout << "status: " << toString(report.status)
             << (report.reason.empty() || complete ? "" : " (" + report.reason + ")") << "\n";
   std::cout << "collisions on the truth map: " << report.collisions << "\n";
+  if (report.environmentChanges > 0) { // furniture moved: no failure, so no line without one
+    std::cout << "stops for a changed environment: " << report.environmentChanges << "\n";
+  }
   std::cout << "robot: " << verifier::describeRobot(report.final) << "\n";
 }
 

@@ -83,6 +83,9 @@ std::pair<EvalCounts, std::optional<EvalFailure>> countRecord(const Json& record
   const Json& rounds = arrayField(run, "rounds");
   const Json& diagnostics = arrayField(run, "diagnostics");
   c.collisions = countField(run, "collisions");
+  // Records written before the count existed merge as having had no such stop.
+  c.environmentChanges =
+      run.contains("environmentChanges") ? countField(run, "environmentChanges") : 0;
   const std::string reason = run.contains("reason") ? stringField(run, "reason") : "";
   if (rounds.empty()) { // not run: compile errors
     const Json* error = firstError(diagnostics);
@@ -142,6 +145,7 @@ nlohmann::ordered_json countsJson(const EvalCounts& c) {
   out["suspended"] = c.suspended;
   out["explored"] = c.explored;
   out["collisions"] = c.collisions;
+  out["environmentChanges"] = c.environmentChanges;
   return out;
 }
 
@@ -197,11 +201,19 @@ std::string alignedTable(const std::vector<std::vector<std::string>>& rows,
 void EvalCounts::add(const EvalCounts& o) {
   // Every counter, in one list: a counter added to EvalCounts and left out here would make a
   // --merge of shards disagree with the run it came from.
-  static constexpr size_t EvalCounts::*kCounters[] = {
-      &EvalCounts::programs, &EvalCounts::passedFirstTime, &EvalCounts::lexical,
-      &EvalCounts::syntax,   &EvalCounts::semantic,        &EvalCounts::runtime,
-      &EvalCounts::stuck,    &EvalCounts::notEvaluated,    &EvalCounts::suspended,
-      &EvalCounts::explored, &EvalCounts::completed,       &EvalCounts::collisions};
+  static constexpr size_t EvalCounts::*kCounters[] = {&EvalCounts::programs,
+                                                      &EvalCounts::passedFirstTime,
+                                                      &EvalCounts::lexical,
+                                                      &EvalCounts::syntax,
+                                                      &EvalCounts::semantic,
+                                                      &EvalCounts::runtime,
+                                                      &EvalCounts::stuck,
+                                                      &EvalCounts::notEvaluated,
+                                                      &EvalCounts::suspended,
+                                                      &EvalCounts::explored,
+                                                      &EvalCounts::completed,
+                                                      &EvalCounts::collisions,
+                                                      &EvalCounts::environmentChanges};
   static_assert(sizeof(kCounters) / sizeof(kCounters[0]) * sizeof(size_t) +
                         sizeof(std::map<std::string, size_t>) ==
                     sizeof(EvalCounts),
@@ -278,7 +290,7 @@ std::string EvalSummary::table() const {
   std::vector<std::vector<std::string>> rows;
   std::vector<std::string> header = {"model",   "category",  "programs", "passed 1st", "lexical",
                                      "syntax",  "semantic",  "runtime",  "stuck",      "completed",
-                                     "success", "suspended", "explored"};
+                                     "success", "suspended", "explored", "env stops"};
   if (unevaluated) {
     header.push_back("not evaluated");
   }
@@ -297,7 +309,8 @@ std::string EvalSummary::table() const {
                                     std::to_string(c.completed),
                                     percent(c.completed, c.programs),
                                     std::to_string(c.suspended),
-                                    std::to_string(c.explored)};
+                                    std::to_string(c.explored),
+                                    std::to_string(c.environmentChanges)};
     if (unevaluated) {
       row.push_back(std::to_string(c.notEvaluated));
     }

@@ -19,6 +19,11 @@
 //                      step limit): verification took more than one round
 //   explored           some pass planned exploration steps (I*) toward unknown space
 //   collisions         motions that hit the truth map (verifier bugs; must stay 0)
+//   environment changes (the table's "env stops")
+//                      motions the simulator stopped short of an obstacle the robot's map
+//                      showed free (furniture moved); summed over the programs, never a
+//                      failure: the loop re-verified from the stop and the outcome says how
+//                      that ended
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -41,6 +46,7 @@ struct EvalCounts {
   size_t explored = 0;
   size_t completed = 0;
   size_t collisions = 0;
+  size_t environmentChanges = 0;
 
   void add(const EvalCounts& other);
 };
