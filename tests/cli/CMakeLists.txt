@@ -19,3 +19,7 @@ add_test(NAME rclc_startup_libraries
 # rclc eval over two model folders on the example world: the table, --shard/--merge, --jobs.
 add_test(NAME rclc_eval_cli COMMAND ${RCL_CLI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval_cli.py
          $<TARGET_FILE:rclc> ${PROJECT_SOURCE_DIR})
+# The changed-environment example (examples/moved-furniture): stop, re-verify, never collide.
+add_test(NAME rclc_moved_furniture_cli
+         COMMAND ${RCL_CLI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/moved_furniture_cli.py
+                 $<TARGET_FILE:rclc> ${PROJECT_SOURCE_DIR})
