@@ -66,7 +66,8 @@ TEST(ClosedLoopJson, RoundsHoldThePassFieldsAndWhatTheRobotDid) {
     keys.push_back(key);
   }
   EXPECT_EQ(keys, (std::vector<std::string>{"verified", "python", "explore", "suspendedAt", "said",
-                                            "revealedObjects"}));
+                                            "revealedObjects", "environmentChanged"}));
+  EXPECT_TRUE(round["environmentChanged"].is_null()) << "nothing moved in this room";
   // The pass fields are the verification JSON's own.
   const nlohmann::ordered_json pass = verificationJson(*c, report.rounds[0].result);
   EXPECT_EQ(round["verified"], pass["verified"]);
@@ -74,6 +75,7 @@ TEST(ClosedLoopJson, RoundsHoldThePassFieldsAndWhatTheRobotDid) {
   EXPECT_EQ(round["suspendedAt"], pass["suspendedAt"]);
   EXPECT_EQ(round["said"], nlohmann::json({"hello"}));
   EXPECT_EQ(j["collisions"], 0);
+  EXPECT_EQ(j["environmentChanges"], 0);
   EXPECT_EQ(j["robot"]["x"], 2.0);
 }
 
