@@ -28,12 +28,14 @@ def rclc(*args, cwd=None):
 
 
 def counts(programs=0, passed=0, lexical=0, syntax=0, semantic=0, runtime=0, by_code=None,
-           stuck=0, not_evaluated=0, completed=0, suspended=0, explored=0, collisions=0):
+           stuck=0, not_evaluated=0, completed=0, suspended=0, explored=0, collisions=0,
+           environment_changes=0):
     return {"programs": programs, "passedFirstTime": passed,
             "compileErrors": {"lexical": lexical, "syntax": syntax, "semantic": semantic},
             "runtimeErrors": runtime, "runtimeErrorsByCode": by_code or {}, "stuck": stuck,
             "notEvaluated": not_evaluated, "completed": completed, "suspended": suspended,
-            "explored": explored, "collisions": collisions}
+            "explored": explored, "collisions": collisions,
+            "environmentChanges": environment_changes}
 
 
 def row(category, **kw):
