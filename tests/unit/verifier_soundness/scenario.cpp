@@ -241,9 +241,7 @@ Scenario generateScenario(std::uint64_t seed) {
   sx = std::round(sx * 1000) / 1000;
   sy = std::round(sy * 1000) / 1000;
 
-  // The start map: the truth within `known` metres of the start, unknown beyond. Furniture
-  // moved into space this map shows free is left out: driving into it is a changed environment
-  // (issue 15, a feature not built yet), not a verifier soundness failure.
+  // The start map: the truth within `known` metres of the start, unknown beyond.
   const double known = rng.pick(std::vector<double>{1.5, 2.5, 4.0, 100.0});
   Grid map = truth;
   for (int y = 0; y < map.height; ++y) {
@@ -251,6 +249,33 @@ Scenario generateScenario(std::uint64_t seed) {
       if (std::hypot((x + 0.5) * kRes - sx, (y + 0.5) * kRes - sy) > known) {
         map.at(x, y) = kUnknown;
       }
+    }
+  }
+
+  // Moved furniture: in about half the worlds a piece or two now stands where the start map
+  // shows free floor (the truth has it, the start map does not). Driving into it is a changed
+  // environment, which the simulator must see and stop for, never a collision; the robot's
+  // start stays clear of it.
+  int moved = 0;
+  if (rng.chance(0.5)) {
+    const int wanted = rng.integer(1, 2);
+    for (int attempt = 0; attempt < 100 && moved < wanted; ++attempt) {
+      const double bx = rng.real(0.2, 1.0);
+      const double by = rng.real(0.2, 1.0);
+      const double cx = rng.real(bx / 2, w - bx / 2);
+      const double cy = rng.real(by / 2, h - by / 2);
+      if (std::hypot(cx - sx, cy - sy) < outer + std::hypot(bx, by) / 2 + 0.1) {
+        continue; // on or against the robot
+      }
+      bool knownFree = true;
+      map.forBox(cx - bx / 2, cy - by / 2, cx + bx / 2, cy + by / 2,
+                 [&](int x, int y) { knownFree = knownFree && map.at(x, y) == kFree; });
+      if (!knownFree) {
+        continue;
+      }
+      truth.forBox(cx - bx / 2, cy - by / 2, cx + bx / 2, cy + by / 2,
+                   [&](int x, int y) { truth.at(x, y) = kWall; });
+      ++moved;
     }
   }
 
@@ -358,8 +383,9 @@ Scenario generateScenario(std::uint64_t seed) {
     }
     summary << " m)";
   }
-  summary << ", " << pieces << " furniture, " << count << " item(s), known " << number(known)
-          << " m, lidar " << number(lidar) << " m, margin " << number(margin) << " m";
+  summary << ", " << pieces << " furniture, " << moved << " moved into known space, " << count
+          << " item(s), known " << number(known) << " m, lidar " << number(lidar) << " m, margin "
+          << number(margin) << " m";
   scenario.summary = summary.str();
   return scenario;
 }

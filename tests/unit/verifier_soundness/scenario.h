@@ -1,9 +1,10 @@
 #pragma once
 // Seeded random scenarios for the closed-loop soundness test: a world (rooms, doorways near the
 // robot's width, one-cell walls, furniture against walls, a start map known only around the
-// robot, hidden objects) and a program (drives, turns, goto, approach, grasp, place, a branch on
-// get_objects). Everything is written as files, exactly as a user would hand them to `rclc run`, so
-// a failing scenario is its own reproducer.
+// robot, hidden objects, furniture moved into space the start map shows free) and a program
+// (drives, turns, goto, approach, grasp, place, a branch on get_objects). Everything is written as
+// files, exactly as a user would hand them to `rclc run`, so a failing scenario is its own
+// reproducer.
 
 #include <cstdint>
 #include <filesystem>

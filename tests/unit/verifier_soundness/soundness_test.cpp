@@ -11,10 +11,10 @@
 // ready for `rclc run program.rcl --world world.yaml`.
 //
 // What counts:
-//  - every collision on the truth map is a verifier soundness failure. The generator never
-//    moves furniture into space the start map shows free: that is a changed environment, which
-//    the simulator does not model yet (issue 15), and hitting it would not be the verifier's
-//    fault;
+//  - every collision on the truth map is a verifier soundness failure. The generator also moves
+//    furniture into space the start map shows free: driving into that is a changed environment,
+//    which the simulator must stop for short of it (counted apart, never a collision) before
+//    the loop verifies again on the updated map;
 //  - at the end of every round the robot stands where its own map says it fits (a verified
 //    motion never leaves it at a pose its next check would refuse at 0 m).
 #include "api/closed_loop.h"
@@ -48,6 +48,7 @@ struct LoopOutcome {
   std::vector<std::string> collisions;        // verifier soundness failures
   std::vector<std::string> invariantFailures; // the robot left where it does not fit
   std::vector<std::string> diagnosticCodes;   // runtime errors met
+  std::size_t environmentChanges = 0;         // stops short of moved furniture
 };
 
 // The closed loop of `rclc run` and `rclc eval` (verifier/api/closed_loop.h), and what this
@@ -63,6 +64,7 @@ LoopOutcome closedLoop(const Compilation& compilation, const World& world, int m
   out.status = std::string(toString(report.status));
   out.reason = report.reason;
   out.rounds = report.rounds.size();
+  out.environmentChanges = report.environmentChanges;
   for (std::size_t r = 0; r < report.rounds.size(); ++r) {
     const LoopRound& round = report.rounds[r];
     for (const Diagnostic& d : round.result.diagnostics) {
@@ -108,6 +110,7 @@ TEST(Soundness, RandomWorldsAndProgramsNeverCollide) {
   std::map<std::string, int> statuses;
   std::map<std::string, int> codes;
   std::size_t rounds = 0;
+  std::size_t environmentChanges = 0;
   int failures = 0;
   const auto began = std::chrono::steady_clock::now();
   for (std::uint64_t seed = gFirstSeed; seed < gFirstSeed + gCount; ++seed) {
@@ -126,6 +129,7 @@ TEST(Soundness, RandomWorldsAndProgramsNeverCollide) {
       ++codes[code];
     }
     rounds += outcome.rounds;
+    environmentChanges += outcome.environmentChanges;
     const bool failed = !outcome.collisions.empty() || !outcome.invariantFailures.empty();
     if (failed) {
       ++failures;
@@ -149,7 +153,7 @@ TEST(Soundness, RandomWorldsAndProgramsNeverCollide) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
   std::cout << "scenarios " << gCount << " (seeds " << gFirstSeed << ".." << gFirstSeed + gCount - 1
             << "), " << rounds << " rounds, " << seconds << " s; soundness failures " << failures
-            << "\n  status:";
+            << "; stops for a changed environment " << environmentChanges << "\n  status:";
   for (const auto& [s, n] : statuses) {
     std::cout << " " << s << " " << n;
   }
@@ -162,6 +166,7 @@ TEST(Soundness, RandomWorldsAndProgramsNeverCollide) {
   if (gCount >= 100) {
     EXPECT_GT(statuses["complete"], 0);
     EXPECT_GT(statuses["error"], 0);
+    EXPECT_GT(environmentChanges, 0u) << "no scenario drove toward moved furniture";
   }
 }
 
