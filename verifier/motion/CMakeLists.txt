@@ -12,6 +12,7 @@ add_library(rcl_motion STATIC
   footprint_geometry.cpp
   swept_footprint.cpp
   sweep.cpp
+  clearance_margin.cpp
   clearance.cpp
   map_cache.cpp
   grid_search.cpp

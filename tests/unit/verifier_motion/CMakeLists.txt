@@ -4,6 +4,7 @@
 add_executable(verifier_motion_tests
   test_maps.cpp
   sweep_test.cpp
+  clearance_margin_test.cpp
   fcl_reference.cpp
   swept_footprint_test.cpp
   clearance_test.cpp
