@@ -6,6 +6,7 @@ add_library(rcl_verifier_api STATIC
   verify.cpp
   closed_loop.cpp
   feedback.cpp
+  clearance.cpp
   verification_json.cpp
   environment.cpp)
 target_include_directories(rcl_verifier_api PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

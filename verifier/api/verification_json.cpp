@@ -1,5 +1,6 @@
 #include "api/verification_json.h"
 
+#include "api/clearance.h"
 #include "diagnostics/render_json.h"
 
 #include <cmath>
@@ -23,6 +24,36 @@ Json verifiedLines(const SourceText& source, const VerificationResult& result) {
     verified.push_back(source.lineColumn(step.range.begin).line);
   }
   return verified;
+}
+
+/// A margin as printed: metres, rounded down to the millimetre, so never more than the truth.
+Json metres(const std::optional<ClearanceMargin>& margin) {
+  return margin ? Json(roundedDownToMillimetre(margin->distance)) : Json(nullptr);
+}
+
+/// One record per verified motion (a step with a path), in execution order: its line, its
+/// margin ("metres", null when no known obstacle lies within range) and the obstacle point the
+/// margin was measured to ("at", omitted with a null margin).
+Json clearanceList(const SourceText& source, const VerificationResult& result) {
+  Json list = Json::array();
+  for (const VerifiedStep& step : result.verified) {
+    if (step.path.empty()) {
+      continue;
+    }
+    Json c;
+    c["line"] = source.lineColumn(step.range.begin).line;
+    c["metres"] = metres(step.clearance);
+    if (step.clearance) {
+      c["at"] = {{"x", rounded(step.clearance->obstacle.x)},
+                 {"y", rounded(step.clearance->obstacle.y)}};
+    }
+    list.push_back(std::move(c));
+  }
+  return list;
+}
+
+Json smallest(const std::optional<SmallestClearance>& best) {
+  return best ? metres(best->step->clearance) : Json(nullptr);
 }
 
 Json explorationSteps(const SourceText& source, const VerificationResult& result) {
@@ -93,6 +124,7 @@ Json environmentChange(const SourceText& source, const LoopRound& round, size_t 
 Json round(const SourceText& source, const LoopRound& round, size_t number) {
   Json out;
   out["verified"] = verifiedLines(source, round.result);
+  out["clearance"] = clearanceList(source, round.result);
   out["python"] = round.python;
   out["explore"] = explorationSteps(source, round.result);
   out["suspendedAt"] = suspension(source, round.result);
@@ -109,6 +141,8 @@ Json verificationJson(const Compilation& compilation, const VerificationResult& 
   Json out;
   out["status"] = std::string(toString(result.status));
   out["verified"] = verifiedLines(source, result);
+  out["clearance"] = clearanceList(source, result);
+  out["minClearance"] = smallest(smallestClearance(result));
   out["explore"] = explorationSteps(source, result);
   out["suspendedAt"] = suspension(source, result);
   out["diagnostics"] = diagnosticList(source, allDiagnostics(compilation, result));
@@ -130,6 +164,7 @@ Json closedLoopJson(const Compilation& compilation, const LoopReport& report) {
   out["rounds"] = std::move(rounds);
   out["collisions"] = report.collisions;
   out["environmentChanges"] = report.environmentChanges;
+  out["minClearance"] = smallest(smallestClearance(report));
   out["diagnostics"] = diagnosticList(source, report.diagnostics);
   out["robot"] = robot(report.final);
   return out;

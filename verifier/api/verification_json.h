@@ -11,14 +11,15 @@
 
 namespace rcl::verifier {
 
-/// {"status", "verified", "explore", "suspendedAt", "diagnostics", "robot"} of one pass;
+/// {"status", "verified", "clearance", "minClearance", "explore", "suspendedAt", "diagnostics",
+/// "robot"} of one pass;
 /// "diagnostics" are allDiagnostics(compilation, result).
 nlohmann::ordered_json verificationJson(const Compilation& compilation,
                                         const VerificationResult& result);
 
-/// {"status", "reason"?, "rounds": [{"verified", "python", "explore", "suspendedAt", "said",
-/// "revealedObjects", "environmentChanged"}], "collisions", "environmentChanges", "diagnostics",
-/// "robot"} of a closed loop.
+/// {"status", "reason"?, "rounds": [{"verified", "clearance", "python", "explore", "suspendedAt",
+/// "said", "revealedObjects", "environmentChanged"}], "collisions", "environmentChanges",
+/// "minClearance", "diagnostics", "robot"} of a closed loop.
 nlohmann::ordered_json closedLoopJson(const Compilation& compilation, const LoopReport& report);
 
 /// A JSON document as the tools print it: indented by 2, ending in a newline.

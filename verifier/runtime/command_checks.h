@@ -21,6 +21,7 @@ struct CheckOutcome {
   std::string reason;                 // NeedsValue / Explore / Undecided: why, for the suspension
   const Node* pendingQuery = nullptr; // NeedsValue straight from a query in the arguments
   std::vector<Pose2D> path;           // Verified motion: what the robot will follow
+  std::optional<ClearanceMargin> clearance; // Verified motion: its margin (none in range: unset)
 };
 
 /// Checks one Command statement against `data` and, when it passes, applies its effect. Its

@@ -1,5 +1,6 @@
 // Base motion checks: forward/backward, turnleft/turnright, goto and approach, against the
 // SLAM map in the runtime data, with the padded footprint (motion/sweep.h, motion/planner.h).
+#include "motion/clearance_margin.h"
 #include "motion/planner.h"
 #include "motion/sweep.h"
 #include "runtime/check_support.h"
@@ -62,10 +63,13 @@ void addNearestPoseRepair(const CommandSite& site, Diagnostic& d, const PlanResu
   }
 }
 
-/// A free straight move or turn: the robot sweeps from where it stands to `end`.
-CheckOutcome sweptTo(RuntimeData& data, const Pose2D& end) {
+/// A free straight move or turn: the robot sweeps from where it stands to `end`, keeping
+/// `clearance` from the known obstacles.
+CheckOutcome sweptTo(RuntimeData& data, const Pose2D& end,
+                     std::optional<ClearanceMargin> clearance) {
   CheckOutcome out;
   out.path = {data.pose, end};
+  out.clearance = clearance;
   data.pose = end;
   return out;
 }
@@ -78,7 +82,7 @@ CheckOutcome checkStraight(const CommandSite& site, RuntimeData& data, double si
   const double distance = std::abs(signedDistance);
   switch (sweep.verdict) {
   case SweepResult::Verdict::Free:
-    return sweptTo(data, sweep.end);
+    return sweptTo(data, sweep.end, straightMargin(data.map, footprint, data.pose, signedDistance));
   case SweepResult::Verdict::Collision: {
     std::string message = "'" + site.text + "' collides with an obstacle after " +
                           formatMetres(sweep.safeAmount) + " m at " +
@@ -142,7 +146,8 @@ CheckOutcome checkTurn(const CommandSite& site, RuntimeData& data, double signed
   const SweepResult sweep = sweepRotation(data.map, footprint, data.pose, toRadians(signedDegrees));
   switch (sweep.verdict) {
   case SweepResult::Verdict::Free:
-    return sweptTo(data, sweep.end);
+    return sweptTo(data, sweep.end,
+                   rotationMargin(data.map, footprint, data.pose, toRadians(signedDegrees)));
   case SweepResult::Verdict::Unknown:
     // The robot sees round itself while it turns; exploring from where it stands reveals
     // the cells the turn needs.
@@ -182,6 +187,7 @@ CheckOutcome planTo(const CommandSite& site, RuntimeData& data, Pose2D goal, con
   case PlanResult::Verdict::Reachable: {
     CheckOutcome out;
     out.path = plan.path.empty() ? std::vector<Pose2D>{data.pose, goal} : plan.path;
+    out.clearance = pathMargin(data.map, site.world.robot.paddedFootprint, out.path);
     data.pose = goal;
     return out;
   }

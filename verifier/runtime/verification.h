@@ -2,6 +2,7 @@
 // What one pass of the runtime verifier returns (VeBot Algorithm 1: Lv, I*, E), shared by
 // `rclc verify`, the language server's rcl.runtimeVerify, the closed loop and the MCP tool.
 #include "diagnostics/diagnostic.h"
+#include "motion/clearance_margin.h"
 #include "runtime/runtime_data.h"
 
 #include <optional>
@@ -21,6 +22,10 @@ struct VerifiedStep {
   /// A motion's planned path (goto/approach), or its start and end poses (forward, turn...):
   /// what the executor follows and the picture draws.
   std::vector<Pose2D> path;
+  /// A motion's (a step with a path) clearance margin to the known obstacles of the map it was
+  /// proved on (motion/clearance_margin.h); unset when no occupied cell lies within
+  /// kMarginRange of it, and for steps that are not motions.
+  std::optional<ClearanceMargin> clearance;
 };
 
 /// I*: drive to a known free pose toward a target in unknown space, so the map gets updated.

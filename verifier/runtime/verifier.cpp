@@ -198,7 +198,7 @@ VerificationResult RuntimeVerifier::walk(RuntimeData data) {
 
       switch (statement->kind) {
       case NodeKind::Pass:
-        result.verified.push_back(VerifiedStep{statement, false, {}, {}, statement->range, {}});
+        result.verified.push_back(VerifiedStep{statement, false, {}, {}, statement->range, {}, {}});
         break;
       case NodeKind::Assign: {
         Evaluation value = evaluate(statement->child(1), context);
@@ -215,7 +215,7 @@ VerificationResult RuntimeVerifier::walk(RuntimeData data) {
                                       : std::string();
         }
         d.variables[std::string(statement->child(0)->text)] = std::move(binding);
-        result.verified.push_back(VerifiedStep{statement, false, {}, {}, statement->range, {}});
+        result.verified.push_back(VerifiedStep{statement, false, {}, {}, statement->range, {}, {}});
         break;
       }
       case NodeKind::Command: {
@@ -226,8 +226,13 @@ VerificationResult RuntimeVerifier::walk(RuntimeData data) {
         switch (outcome.verdict) {
         case CheckOutcome::Verdict::Verified:
           commandCursors_.emplace_back(result.verified.size(), at); // still before the command
-          result.verified.push_back(
-              VerifiedStep{statement, false, {}, {}, statement->range, std::move(outcome.path)});
+          result.verified.push_back(VerifiedStep{statement,
+                                                 false,
+                                                 {},
+                                                 {},
+                                                 statement->range,
+                                                 std::move(outcome.path),
+                                                 outcome.clearance});
           break;
         case CheckOutcome::Verdict::NeedsValue:
           suspend(result, Suspension::Reason::NeedsValue, statement->range,
@@ -307,7 +312,7 @@ VerificationResult RuntimeVerifier::walk(RuntimeData data) {
       d.variables[std::string(variable->text)] = Binding{element, {}};
       TextRange header{node.statement->range.begin, node.statement->child(1)->range.end};
       result.verified.push_back(
-          VerifiedStep{node.statement, true, std::string(variable->text), element, header, {}});
+          VerifiedStep{node.statement, true, std::string(variable->text), element, header, {}, {}});
       at.node = cfg.successor(at.node, EdgeLabel::True);
       at.index = 0;
       continue;

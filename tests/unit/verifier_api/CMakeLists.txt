@@ -5,7 +5,8 @@ add_executable(verifier_api_tests
   ${CMAKE_CURRENT_SOURCE_DIR}/../verifier_runtime/runtime_fixture.cpp
   verify_test.cpp
   closed_loop_test.cpp
-  verification_json_test.cpp)
+  verification_json_test.cpp
+  clearance_test.cpp)
 target_include_directories(verifier_api_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../verifier_runtime)
 target_link_libraries(verifier_api_tests PRIVATE rcl_verifier_api GTest::gmock GTest::gtest_main)
 target_compile_definitions(verifier_api_tests PRIVATE

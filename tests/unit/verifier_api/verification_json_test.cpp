@@ -48,8 +48,8 @@ TEST(VerificationJson, KeysComeInTheDocumentedOrder) {
   for (const auto& [key, value] : j.items()) {
     keys.push_back(key);
   }
-  EXPECT_EQ(keys, (std::vector<std::string>{"status", "verified", "explore", "suspendedAt",
-                                            "diagnostics", "robot"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"status", "verified", "clearance", "minClearance",
+                                            "explore", "suspendedAt", "diagnostics", "robot"}));
 }
 
 TEST(ClosedLoopJson, RoundsHoldThePassFieldsAndWhatTheRobotDid) {
@@ -65,12 +65,14 @@ TEST(ClosedLoopJson, RoundsHoldThePassFieldsAndWhatTheRobotDid) {
   for (const auto& [key, value] : round.items()) {
     keys.push_back(key);
   }
-  EXPECT_EQ(keys, (std::vector<std::string>{"verified", "python", "explore", "suspendedAt", "said",
-                                            "revealedObjects", "environmentChanged"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"verified", "clearance", "python", "explore",
+                                            "suspendedAt", "said", "revealedObjects",
+                                            "environmentChanged"}));
   EXPECT_TRUE(round["environmentChanged"].is_null()) << "nothing moved in this room";
   // The pass fields are the verification JSON's own.
   const nlohmann::ordered_json pass = verificationJson(*c, report.rounds[0].result);
   EXPECT_EQ(round["verified"], pass["verified"]);
+  EXPECT_EQ(round["clearance"], pass["clearance"]);
   EXPECT_EQ(round["explore"], pass["explore"]);
   EXPECT_EQ(round["suspendedAt"], pass["suspendedAt"]);
   EXPECT_EQ(round["said"], nlohmann::json({"hello"}));
