@@ -80,6 +80,48 @@ std::string motionLayers(const Frame& f, const PictureInput& input) {
   return footprints + "</g>\n" + paths + "</g>\n";
 }
 
+std::string clearanceLayer(const Frame& f, const PictureInput& input) {
+  // Every motion gets its ring; labels only where no other label is near, so a path of many
+  // motions past one wall stays readable. The smallest margin is always labelled, first.
+  struct Mark {
+    const PictureMotion* motion;
+    double x;
+    double y;
+  };
+  std::vector<Mark> marks;
+  for (const auto& round : input.rounds) {
+    for (const PictureMotion& motion : round.motions) {
+      if (motion.clearance) {
+        marks.push_back({&motion, f.px(motion.clearance->at.x), f.py(motion.clearance->at.y)});
+      }
+    }
+  }
+  std::stable_sort(marks.begin(), marks.end(), [](const Mark& a, const Mark& b) {
+    return a.motion->clearance->metres < b.motion->clearance->metres;
+  });
+  const std::string colour(kClearance);
+  std::string out = "<g id=\"clearance\" font-size=\"10\">\n";
+  std::vector<Mark> labelled;
+  for (std::size_t i = 0; i < marks.size(); ++i) {
+    const Mark& m = marks[i];
+    const std::string metres = number(m.motion->clearance->metres, 3);
+    out += "<circle class=\"clearance-point\" data-line=\"" + std::to_string(m.motion->line) +
+           "\" data-metres=\"" + metres + "\" cx=\"" + number(m.x) + "\" cy=\"" + number(m.y) +
+           "\" r=\"4\" fill=\"none\" stroke=\"" + colour + "\" stroke-width=\"1.5\"/>\n";
+    const bool crowded = std::any_of(labelled.begin(), labelled.end(), [&](const Mark& l) {
+      return std::hypot(l.x - m.x, l.y - m.y) < kClearanceLabelSpacing;
+    });
+    if (crowded) {
+      continue;
+    }
+    labelled.push_back(m);
+    out += label(m.x + 6, m.y - 6, metres + " m", colour,
+                 i == 0 ? "class=\"clearance-label smallest\" font-weight=\"bold\""
+                        : "class=\"clearance-label\"");
+  }
+  return out + "</g>\n";
+}
+
 std::string exploreLayer(const Frame& f, const PictureInput& input) {
   std::string out = "<g id=\"explore\" font-size=\"11\">\n";
   int n = 0;

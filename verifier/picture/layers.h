@@ -16,6 +16,9 @@ std::string objectsLayer(const Frame& f, const std::vector<PictureObject>& objec
 
 std::string motionLayers(const Frame& f, const PictureInput& input);
 
+/// g#clearance: each motion's nearest obstacle point and its margin.
+std::string clearanceLayer(const Frame& f, const PictureInput& input);
+
 std::string exploreLayer(const Frame& f, const PictureInput& input);
 
 std::string suspensionLayer(const Frame& f, const PictureInput& input);

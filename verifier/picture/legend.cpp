@@ -96,6 +96,10 @@ std::string legend(double x, double y, const World& world, const OccupancyGrid& 
         "exploration target (I*)");
   entry(pauseMark(sx + 11, row, kSuspend), "suspended: waits for execution");
   entry(cross(sx + 11, row, 5, kFailure), "failing instruction's point");
+  entry("<circle cx=\"" + number(sx + 11) + "\" cy=\"" + number(row) +
+            "\" r=\"4\" fill=\"none\" stroke=\"" + std::string(kClearance) +
+            "\" stroke-width=\"1.5\"/>\n",
+        "nearest obstacle, clearance (m)");
   entry(box(kDetected, kDetected, "fill-opacity=\"0.3\""), "object (detected)");
   entry(box("none", kHidden, "stroke-dasharray=\"4 3\""), "object (hidden)");
   row += 6;
@@ -127,6 +131,19 @@ std::vector<CaptionLine> captions(const PictureInput& input) {
             (input.failure->code.empty() ? "" : " (" + input.failure->code + ")") + ": " +
             svg::shorten(input.failure->message, 400),
         kFailure);
+  }
+  const PictureMotion* closest = nullptr;
+  for (const auto& round : input.rounds) {
+    for (const auto& m : round.motions) {
+      if (m.clearance && (closest == nullptr || m.clearance->metres < closest->clearance->metres)) {
+        closest = &m;
+      }
+    }
+  }
+  if (closest != nullptr) {
+    add("Smallest clearance: " + number(closest->clearance->metres, 3) +
+            " m to a known obstacle (line " + std::to_string(closest->line) + ")",
+        kClearance);
   }
   int n = 0;
   for (const auto& round : input.rounds) {

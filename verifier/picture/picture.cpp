@@ -106,6 +106,7 @@ std::string renderVerificationSvg(const World& world, const OccupancyGrid& map,
          "\" height=\"" + number(mapH) + "\" fill=\"none\" stroke=\"#808080\"/>\n";
   out += objectsLayer(f, input.objects);
   out += motionLayers(f, input);
+  out += clearanceLayer(f, input);
   out += exploreLayer(f, input);
   out += suspensionLayer(f, input);
   out += failureLayer(f, input);

@@ -12,8 +12,10 @@
 // - Bounded: the map is drawn as merged runs of cells, downsampled until at most
 //   kMaxMapRects rectangles remain, so even a 2000 x 2000 noisy map stays a few MB.
 // - Stable ids for tests and tools: g#map (with path#map-free, path#map-occupied), g#paths
-//   (polyline.path per motion), g#footprints, g#explore (.explore-target markers), g#objects,
-//   g#suspension, g#failure, g#legend.
+//   (polyline.path per motion), g#footprints, g#clearance (a .clearance-point ring per motion
+//   at the obstacle point nearest it, with data-line and data-metres; labelled "0.144 m" unless
+//   another label lies close, the smallest one bold), g#explore (.explore-target markers),
+//   g#objects, g#suspension, g#failure, g#legend.
 #include "world/footprint.h"
 #include "world/occupancy_grid.h"
 #include "world/pose2d.h"
@@ -29,10 +31,18 @@ namespace rcl::verifier {
 /// The most rectangles the map layer may hold (about 25 bytes each).
 inline constexpr std::size_t kMaxMapRects = 60000;
 
-/// One motion the verifier passed: the poses the robot follows, and the program line.
+/// How close a motion came to a known obstacle (motion/clearance_margin.h).
+struct PictureClearance {
+  Point2 at;         // the obstacle's nearest point, map frame
+  double metres = 0; // the margin, rounded down to the millimetre
+};
+
+/// One motion the verifier passed: the poses the robot follows, the program line, and its
+/// clearance margin (unset: no known obstacle in range).
 struct PictureMotion {
   std::vector<Pose2D> path;
   int line = 0;
+  std::optional<PictureClearance> clearance;
 };
 
 /// I*: drive to `target` (known free space) so the map gets updated toward `goal`.

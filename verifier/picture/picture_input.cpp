@@ -14,7 +14,12 @@ PictureRound pictureRound(const SourceText& source, const VerificationResult& re
   PictureRound round;
   for (const VerifiedStep& step : result.verified) {
     if (step.path.size() >= 2) {
-      round.motions.push_back({step.path, lineOf(source, step.range)});
+      std::optional<PictureClearance> clearance;
+      if (step.clearance) {
+        clearance = PictureClearance{step.clearance->obstacle,
+                                     roundedDownToMillimetre(step.clearance->distance)};
+      }
+      round.motions.push_back({step.path, lineOf(source, step.range), clearance});
     }
   }
   for (const ExplorationStep& step : result.explore) {

@@ -32,6 +32,8 @@ inline constexpr std::string_view kFailure = "#d62728";
 inline constexpr std::string_view kDetected = "#3b6fb6";
 inline constexpr std::string_view kHidden = "#6b6b6b";
 inline constexpr std::string_view kStart = "#008b45";
+inline constexpr std::string_view kClearance = "#c2185b";
+inline constexpr double kClearanceLabelSpacing = 40; // pixels between clearance labels
 inline constexpr std::array<std::string_view, 5> kRoundColours = {"#1f5fbf", "#8e44ad", "#16a085",
                                                                   "#c0392b", "#7f8c1d"};
 

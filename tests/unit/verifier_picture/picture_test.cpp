@@ -3,6 +3,7 @@
 // stays small.
 #include "picture/picture.h"
 #include "picture/picture_input.h"
+#include "picture/svg_text.h"
 #include "runtime/verifier.h"
 #include "world/world_loader.h"
 
@@ -94,6 +95,68 @@ TEST_F(PictureTest, AVerifiedPassDrawsPathsAndFootprints) {
   EXPECT_EQ(svg.find("failure-point"), std::string::npos);
   // Deterministic: the same input gives the same bytes.
   EXPECT_EQ(svg, renderVerificationSvg(*world_, world_->map, input));
+}
+
+TEST_F(PictureTest, EachMotionsClearanceIsMarkedAtItsNearestObstacle) {
+  const Pass pass =
+      verifyText(*world_, "drive.rcl", "slam;\nforward 1.0;\nturnright 90;\nforward 0.5;\n");
+  ASSERT_EQ(pass.result.status, VerificationStatus::Complete);
+  const PictureInput input =
+      verificationPicture(*world_, pass.compilation->source(), pass.result, "drive");
+  const std::string svg = renderVerificationSvg(*world_, world_->map, input);
+  // One ring per motion with a known obstacle in range, at the point the verifier measured to,
+  // carrying its line and margin.
+  std::size_t rings = 0;
+  const PictureMotion* closest = nullptr;
+  for (const PictureMotion& m : input.rounds.at(0).motions) {
+    if (!m.clearance) {
+      continue;
+    }
+    ++rings;
+    if (closest == nullptr || m.clearance->metres < closest->clearance->metres) {
+      closest = &m;
+    }
+    const std::string ring = "class=\"clearance-point\" data-line=\"" + std::to_string(m.line) +
+                             "\" data-metres=\"" + svg::number(m.clearance->metres, 3) + "\"";
+    EXPECT_NE(svg.find(ring), std::string::npos) << ring;
+  }
+  ASSERT_NE(closest, nullptr) << "the living room's furniture is within 1 m of these motions";
+  std::size_t found = 0;
+  for (std::size_t at = svg.find("class=\"clearance-point\""); at != std::string::npos;
+       at = svg.find("class=\"clearance-point\"", at + 1)) {
+    ++found;
+  }
+  EXPECT_EQ(found, rings);
+  // The smallest is labelled (bold) and named in the caption.
+  const std::string metres = svg::number(closest->clearance->metres, 3);
+  EXPECT_NE(svg.find("class=\"clearance-label smallest\" font-weight=\"bold\">" + metres + " m<"),
+            std::string::npos);
+  EXPECT_NE(svg.find("Smallest clearance: " + metres + " m to a known obstacle (line " +
+                     std::to_string(closest->line) + ")"),
+            std::string::npos);
+  EXPECT_NE(svg.find("nearest obstacle, clearance (m)"), std::string::npos);
+}
+
+TEST_F(PictureTest, CrowdedClearanceLabelsAreDrawnOnce) {
+  // Three motions measured to nearly the same point: three rings, one label, the smallest.
+  PictureInput input;
+  input.start = {1, 1, 0};
+  input.footprint = world_->robot.paddedFootprint;
+  PictureRound round;
+  for (int i = 0; i < 3; ++i) {
+    round.motions.push_back(
+        {{{1, 1, 0}, {2, 1, 0}}, i + 1, PictureClearance{{2.0 + 0.01 * i, 1.5}, 0.3 - 0.1 * i}});
+  }
+  input.rounds.push_back(round);
+  const std::string svg = renderVerificationSvg(*world_, world_->map, input);
+  std::size_t labels = 0;
+  for (std::size_t at = svg.find("class=\"clearance-label"); at != std::string::npos;
+       at = svg.find("class=\"clearance-label", at + 1)) {
+    ++labels;
+  }
+  EXPECT_EQ(labels, 1u);
+  EXPECT_NE(svg.find(">0.1 m<"), std::string::npos);
+  EXPECT_NE(svg.find("data-line=\"1\" data-metres=\"0.3\""), std::string::npos);
 }
 
 TEST_F(PictureTest, ABigNoisyMapStaysSmall) {
