@@ -94,10 +94,15 @@ def main():
     expect(r.returncode == 0, "eval exits 0 when it ran, whatever the programs did", r)
     expect(r.stderr == "", "no progress bar or message on a stderr that is not a terminal", r)
     doc = json.loads(r.stdout) if r.stdout.startswith("{") else {}
-    expect(list(doc) == ["world", "programs", "total", "models", "failing"], "aggregate keys", r)
+    expect(list(doc) == ["world", "programs", "total", "models", "failing", "clearance"],
+           "aggregate keys", r)
     expect(doc.get("world") == world and doc.get("programs") == 9, "world and program count", r)
-    expect(doc.get("total") == EXPECTED_TOTAL, f"total row: {doc.get('total')}", r)
+    # Clearance margins are checked against the records below; the counts here without them.
+    without = lambda c: {k: v for k, v in c.items() if k != "minClearance"}
+    expect(without(doc.get("total", {})) == EXPECTED_TOTAL, f"total row: {doc.get('total')}", r)
     for got, want in zip(doc.get("models", []), EXPECTED_MODELS):
+        got = {**got, "total": without(got["total"]),
+               "categories": [without(c) for c in got["categories"]]}
         expect(got == want, f"model row {want['model']}:\n  got  {got}\n  want {want}")
     expect(len(doc.get("models", [])) == 2, "two models", r)
     failing = [(f["file"], f["outcome"], f["line"], f["column"], f["code"])
@@ -130,6 +135,37 @@ def main():
     expect(files == sorted(files), "sorted by model, then path", r)
     expect(files[0] == "model-a/fetch_bottle.rcl" and files[2] == "model-a/tasks/look_for_cup.rcl",
            "recursive: programs in subfolders are found", r)
+    # Clearance margins: each run's minClearance is the smallest of its rounds' motions, and the
+    # aggregate's rows, failing list and per-program list are read from the records.
+    margins = {}
+    for rec in records:
+        if "run" not in rec:
+            continue
+        run = rec["run"]
+        motions = [m for rnd in run["rounds"] for m in rnd["clearance"]]
+        measured = [m["metres"] for m in motions if m["metres"] is not None]
+        expect(run["minClearance"] == (min(measured) if measured else None),
+               f"{rec['file']}: minClearance is the smallest motion's margin", r)
+        expect(all(0 < m < 1 for m in measured), f"{rec['file']}: margins in (0, 1) m", r)
+        margins[rec["file"]] = run["minClearance"]
+    expect(margins["model-a/fetch_bottle.rcl"] is not None, "fetch_bottle passes furniture", r)
+    expect([(c["file"], c["minClearance"]) for c in doc["clearance"]] == list(margins.items()),
+           f"the per-program clearance list: {doc['clearance']}", r)
+    for f in doc["failing"]:
+        expect(f["minClearance"] == margins.get(f["file"]), f"{f['file']}: failing entry's margin")
+
+    def smallest(files):
+        values = [margins[f] for f in files if margins.get(f) is not None]
+        return min(values) if values else None
+    expect(doc["total"]["minClearance"] == smallest(margins), "total minClearance", r)
+    for m in doc["models"]:
+        expect(m["total"]["minClearance"] ==
+               smallest([f for f in margins if f.startswith(m["model"] + "/")]),
+               f"{m['model']}: minClearance", r)
+    closest = min((v, f) for f, v in margins.items() if v is not None)
+    expect(f"smallest clearance to a known obstacle: {closest[0]:.3f} m ({closest[1]}:" in human,
+           "the table names the program nearest an obstacle", r)
+
     for rec in records:
         if rec["file"] in ("model-a/wall.rcl", "model-b/find_remote.rcl"):
             run = rclc("run", rec["file"], "--world", world, "--format", "json", cwd=fixtures)

@@ -1,6 +1,7 @@
 // rclc run FILE --world W [--format human|json] [--max-rounds N] [--svg FILE]: the closed loop of
 // VeBot Fig. 4 on the simulated robot (verifier/api/closed_loop.h), printed for a person or as
 // the loop's JSON.
+#include "api/clearance.h"
 #include "api/closed_loop.h"
 #include "api/verification_json.h"
 #include "cli/cli.h"
@@ -12,6 +13,7 @@
 #include "rclc/world_input.h"
 #include "runtime/runtime_diagnostics.h"
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -88,6 +90,11 @@ void printHuman(const RunCommandOptions& options, const Compilation& compilation
   std::cout << "collisions on the truth map: " << report.collisions << "\n";
   if (report.environmentChanges > 0) { // furniture moved: no failure, so no line without one
     std::cout << "stops for a changed environment: " << report.environmentChanges << "\n";
+  }
+  if (std::any_of(report.rounds.begin(), report.rounds.end(),
+                  [](const auto& r) { return verifier::verifiedAMotion(r.result); })) {
+    std::cout << "smallest clearance: "
+              << verifier::clearanceText(source, verifier::smallestClearance(report), true) << "\n";
   }
   std::cout << "robot: " << verifier::describeRobot(report.final) << "\n";
 }

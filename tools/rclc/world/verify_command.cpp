@@ -1,6 +1,7 @@
 // rclc verify FILE --world W [--format human|json|llm] [--svg FILE]: one pass of the runtime
 // verifier (Algorithm 1) from the world's start state. A program with compile errors is not
 // verified: its diagnostics are reported, with status "error".
+#include "api/clearance.h"
 #include "api/feedback.h"
 #include "api/verification_json.h"
 #include "api/verify.h"
@@ -47,6 +48,10 @@ void printSummary(const SourceText& source, const verifier::VerificationResult& 
   std::cout << "status: " << verifier::toString(result.status) << "\n";
   std::cout << "verified: lines " << lineList(source, result) << " (" << result.verified.size()
             << " step" << (result.verified.size() == 1 ? "" : "s") << ")\n";
+  if (verifier::verifiedAMotion(result)) {
+    std::cout << "smallest clearance: "
+              << verifier::clearanceText(source, verifier::smallestClearance(result)) << "\n";
+  }
   for (const auto& step : result.explore) {
     std::cout << "explore: drive to " << verifier::formatPoint(step.target.x, step.target.y)
               << " first (line " << source.lineColumn(step.instruction.begin).line

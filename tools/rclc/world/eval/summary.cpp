@@ -54,6 +54,38 @@ const Json* firstError(const Json& diagnostics, const char* phase = nullptr) {
   return nullptr;
 }
 
+/// The run's "minClearance" (a number or null; a record written before it existed has none),
+/// and the line of the first motion whose margin it is.
+std::pair<std::optional<double>, std::optional<size_t>> clearanceOf(const Json& run) {
+  if (!run.contains("minClearance") || run.at("minClearance").is_null()) {
+    return {};
+  }
+  const Json& value = run.at("minClearance");
+  if (!value.is_number()) {
+    throw std::invalid_argument("field 'minClearance' is not a number or null");
+  }
+  const double metres = value.get<double>();
+  for (const Json& round : run.at("rounds")) {
+    if (!round.is_object() || !round.contains("clearance") || !round["clearance"].is_array()) {
+      continue;
+    }
+    for (const Json& motion : round["clearance"]) {
+      if (motion.is_object() && motion.value("metres", Json()) == value &&
+          motion.contains("line") && motion["line"].is_number_unsigned()) {
+        return {metres, motion["line"].get<size_t>()};
+      }
+    }
+  }
+  return {metres, std::nullopt};
+}
+
+std::optional<double> smaller(std::optional<double> a, std::optional<double> b) {
+  if (!a || !b) {
+    return a ? a : b;
+  }
+  return std::min(*a, *b);
+}
+
 EvalFailure failureAt(const std::string& file, std::string outcome, const Json& diagnostic) {
   EvalFailure f;
   f.file = file;
@@ -86,6 +118,7 @@ std::pair<EvalCounts, std::optional<EvalFailure>> countRecord(const Json& record
   // Records written before the count existed merge as having had no such stop.
   c.environmentChanges =
       run.contains("environmentChanges") ? countField(run, "environmentChanges") : 0;
+  c.minClearance = clearanceOf(run).first;
   const std::string reason = run.contains("reason") ? stringField(run, "reason") : "";
   if (rounds.empty()) { // not run: compile errors
     const Json* error = firstError(diagnostics);
@@ -128,6 +161,10 @@ std::pair<EvalCounts, std::optional<EvalFailure>> countRecord(const Json& record
   return {c, EvalFailure{file, "stuck", {}, {}, "", reason}};
 }
 
+nlohmann::ordered_json metresJson(std::optional<double> metres) {
+  return metres ? nlohmann::ordered_json(*metres) : nlohmann::ordered_json(nullptr);
+}
+
 nlohmann::ordered_json countsJson(const EvalCounts& c) {
   nlohmann::ordered_json out;
   out["programs"] = c.programs;
@@ -146,6 +183,7 @@ nlohmann::ordered_json countsJson(const EvalCounts& c) {
   out["explored"] = c.explored;
   out["collisions"] = c.collisions;
   out["environmentChanges"] = c.environmentChanges;
+  out["minClearance"] = metresJson(c.minClearance);
   return out;
 }
 
@@ -215,15 +253,17 @@ void EvalCounts::add(const EvalCounts& o) {
                                                       &EvalCounts::collisions,
                                                       &EvalCounts::environmentChanges};
   static_assert(sizeof(kCounters) / sizeof(kCounters[0]) * sizeof(size_t) +
-                        sizeof(std::map<std::string, size_t>) ==
+                        sizeof(std::map<std::string, size_t>) + sizeof(std::optional<double>) ==
                     sizeof(EvalCounts),
-                "kCounters names every counter of EvalCounts");
+                "kCounters names every counter of EvalCounts (runtimeByCode and minClearance "
+                "are added below)");
   for (const auto counter : kCounters) {
     this->*counter += o.*counter;
   }
   for (const auto& [code, n] : o.runtimeByCode) {
     runtimeByCode[code] += n;
   }
+  minClearance = smaller(minClearance, o.minClearance);
 }
 
 void EvalSummary::add(const nlohmann::ordered_json& record) {
@@ -239,6 +279,13 @@ void EvalSummary::add(const nlohmann::ordered_json& record) {
                                 "'");
   }
   auto [counts, failure] = countRecord(record, file);
+  if (record.contains("run")) {
+    const auto [metres, line] = clearanceOf(record.at("run"));
+    clearance_.push_back({file, metres, line});
+    if (failure) {
+      failure->minClearance = metres;
+    }
+  }
   world_ = world;
   total_.add(counts);
   rows_[model][category.is_string() ? category.get<std::string>() : "uncategorized"].add(counts);
@@ -279,10 +326,35 @@ nlohmann::ordered_json EvalSummary::toJson() const {
     entry["column"] = f.column ? nlohmann::ordered_json(*f.column) : nullptr;
     entry["code"] = f.code.empty() ? nullptr : nlohmann::ordered_json(f.code);
     entry["message"] = f.message;
+    entry["minClearance"] = metresJson(f.minClearance);
     failing.push_back(std::move(entry));
   }
   out["failing"] = std::move(failing);
+  nlohmann::ordered_json clearance = nlohmann::ordered_json::array();
+  for (const EvalClearance& c : clearance_) {
+    clearance.push_back({{"file", c.file},
+                         {"minClearance", metresJson(c.metres)},
+                         {"line", c.line ? nlohmann::ordered_json(*c.line) : nullptr}});
+  }
+  out["clearance"] = std::move(clearance);
   return out;
+}
+
+std::string EvalSummary::clearanceLine() const {
+  // The program nearest a known obstacle; the first in record order on a tie.
+  const EvalClearance* closest = nullptr;
+  for (const EvalClearance& c : clearance_) {
+    if (c.metres && (closest == nullptr || *c.metres < *closest->metres)) {
+      closest = &c;
+    }
+  }
+  if (closest == nullptr) {
+    return "smallest clearance to a known obstacle: none in range\n";
+  }
+  char metres[32];
+  std::snprintf(metres, sizeof metres, "%.3f", *closest->metres);
+  return std::string("smallest clearance to a known obstacle: ") + metres + " m (" + closest->file +
+         (closest->line ? ":" + std::to_string(*closest->line) : "") + ")\n";
 }
 
 std::string EvalSummary::table() const {
@@ -352,6 +424,7 @@ std::string EvalSummary::table() const {
   }
   out << "\ncollisions on the truth map: " << total_.collisions
       << (total_.collisions > 0 ? " (verifier bugs)" : "") << "\n";
+  out << clearanceLine();
   if (!failing_.empty()) {
     out << "\nfailing programs (" << failing_.size() << "):\n";
     for (const EvalFailure& f : failing_) {

@@ -24,6 +24,9 @@
 //                      showed free (furniture moved); summed over the programs, never a
 //                      failure: the loop re-verified from the stop and the outcome says how
 //                      that ended
+//   minClearance       the smallest clearance margin to a known obstacle of any verified
+//                      motion (the run's "minClearance", metres rounded down to the mm); unset
+//                      when no motion had one within range (and for programs not run)
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -47,6 +50,7 @@ struct EvalCounts {
   size_t completed = 0;
   size_t collisions = 0;
   size_t environmentChanges = 0;
+  std::optional<double> minClearance; // metres; the smallest over the programs counted
 
   void add(const EvalCounts& other);
 };
@@ -58,6 +62,14 @@ struct EvalFailure {
   std::optional<size_t> line, column;
   std::string code; // "" when there is no diagnostic (stuck, not evaluated)
   std::string message;
+  std::optional<double> minClearance; // the run's, when it ran a motion near an obstacle
+};
+
+/// A program's smallest clearance margin, and the line of the motion that kept it.
+struct EvalClearance {
+  std::string file;
+  std::optional<double> metres; // unset: no verified motion had a known obstacle in range
+  std::optional<size_t> line;
 };
 
 class EvalSummary {
@@ -67,7 +79,8 @@ public:
   void add(const nlohmann::ordered_json& record);
 
   /// {"world", "programs", "total": counts, "models": [{"model", "total", "categories":
-  /// [{"category", counts...}]}], "failing": [...]} (docs/eval.md, "--format json").
+  /// [{"category", counts...}]}], "failing": [...], "clearance": [...]} (docs/eval.md,
+  /// "--format json").
   nlohmann::ordered_json toJson() const;
   /// The table, the runtime failures by code, and the failing programs, for a person.
   std::string table() const;
@@ -75,10 +88,13 @@ public:
   const EvalCounts& total() const { return total_; }
 
 private:
+  std::string clearanceLine() const;
+
   std::string world_;
   EvalCounts total_;
   std::map<std::string, std::map<std::string, EvalCounts>> rows_; // model -> category -> counts
   std::vector<EvalFailure> failing_;
+  std::vector<EvalClearance> clearance_; // every program that ran, in record order
 };
 
 } // namespace rcl::rclc
