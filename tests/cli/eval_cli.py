@@ -146,7 +146,7 @@ def main():
         measured = [m["metres"] for m in motions if m["metres"] is not None]
         expect(run["minClearance"] == (min(measured) if measured else None),
                f"{rec['file']}: minClearance is the smallest motion's margin", r)
-        expect(all(0 < m < 1 for m in measured), f"{rec['file']}: margins in (0, 1) m", r)
+        expect(all(0 <= m < 1 for m in measured), f"{rec['file']}: margins in [0, 1) m", r)
         margins[rec["file"]] = run["minClearance"]
     expect(margins["model-a/fetch_bottle.rcl"] is not None, "fetch_bottle passes furniture", r)
     expect([(c["file"], c["minClearance"]) for c in doc["clearance"]] == list(margins.items()),

@@ -108,7 +108,7 @@ std::pair<EvalCounts, std::optional<EvalFailure>> countRecord(const Json& record
   c.programs = 1;
   if (record.contains("error")) {
     c.notEvaluated = 1;
-    return {c, EvalFailure{file, "not evaluated", {}, {}, "", stringField(record, "error")}};
+    return {c, EvalFailure{file, "not evaluated", {}, {}, "", stringField(record, "error"), {}}};
   }
   const Json& run = field(record, "run");
   const std::string status = stringField(run, "status");
@@ -152,13 +152,13 @@ std::pair<EvalCounts, std::optional<EvalFailure>> countRecord(const Json& record
       return {c, failureAt(file, "runtime", *error)};
     }
     c.runtimeByCode["(none)"] = 1;
-    return {c, EvalFailure{file, "runtime", {}, {}, "", reason}};
+    return {c, EvalFailure{file, "runtime", {}, {}, "", reason, {}}};
   }
   if (status != "stuck") {
     throw std::invalid_argument("unknown status '" + status + "'");
   }
   c.stuck = 1;
-  return {c, EvalFailure{file, "stuck", {}, {}, "", reason}};
+  return {c, EvalFailure{file, "stuck", {}, {}, "", reason, {}}};
 }
 
 nlohmann::ordered_json metresJson(std::optional<double> metres) {
