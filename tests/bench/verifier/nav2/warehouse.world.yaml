@@ -1,0 +1,11 @@
+# A world on Nav2's real warehouse map (/work/shared/data/maps, beside the checkout: the same place
+# tests/unit/world reads it from), with the example robot: the benchmark of a whole
+# `rclc verify` on a real map (nav2.suite.json).
+map: ../../../../../shared/data/maps/warehouse.yaml
+robot:
+  urdf: ../../../../examples/world/robot.urdf
+  base_link: base_link
+  arm: {root: arm_base_link, tip: tcp_link}
+  gripper_joint: finger_joint
+  footprint_margin: 0.05
+start: {x: 1.12, y: 11.1, yaw: 0}
