@@ -116,9 +116,12 @@ private:
 class Parser {
 public:
   Parser(const SourceText& source, const CommandTable& commands, std::vector<Token>& tokens,
-         SyntaxTree& tree, std::vector<Diagnostic>& diagnostics)
+         SyntaxTree& tree, std::vector<Diagnostic>& diagnostics,
+         std::vector<ReusableStatement>& reusable, std::vector<ReusableValue>& reusableValues,
+         const PreviousParse* previous)
       : source_(source), commands_(commands), tokens_(tokens), diagnostics_(diagnostics),
-        builder_(source, tokens, tree, diagnostics) {
+        builder_(source, tokens, tree, diagnostics), tree_(tree), reusable_(reusable),
+        reusableValues_(reusableValues), previous_(previous) {
     // Where the lexer complained: a syntax error right next to one is its echo (an illegal
     // character the lexer dropped leaves `x = 1 @ 2` as `x = 1 2`).
     lexerDiagnostics_ = static_cast<uint32_t>(diagnostics.size());
@@ -170,6 +173,24 @@ private:
   /// diagnostic's fix must then fix the statement too (or it is no fix).
   void mergeIntoLexicalFix(const Diagnostic& syntax, const std::vector<uint32_t>& lexical);
 
+  // Incremental parsing (parse with a PreviousParse). The parser is at a top-level statement
+  // boundary when the statement list of the program is on top of the stack and nothing else is
+  // open: every statement starts from the same parser state there.
+  bool atTopLevelBoundary(uint16_t symbol) const {
+    return symbol == kStatementList && stack_.size() == 3 && marks_.size() == 1 &&
+           pending_.empty();
+  }
+  /// At a boundary: ends the statement recorded since the last one, reuses the previous
+  /// parse's statement here if there is one (true: the parser is then past it), or starts
+  /// recording the statement that begins here.
+  bool topLevelBoundary();
+  void closeStatement();
+  bool reuseStatement();
+  /// Whether `old` of the previous parse, moved by `shift` bytes, is the text at pos_.
+  bool sameStatement(const ReusableStatement& old, int64_t shift) const;
+  void adoptStatement(const ReusableStatement& old, int64_t shift);
+  Node* copyTree(const Node* root, int64_t shift);
+
   const SourceText& source_;
   const CommandTable& commands_;
   std::vector<Token>& tokens_;
@@ -198,6 +219,22 @@ private:
   size_t reported_ = 0;                   // syntax errors found, kept or not
   uint64_t omitted_ = 0;
   Node* root_ = nullptr;
+
+  SyntaxTree& tree_;
+  std::vector<ReusableStatement>& reusable_;
+  std::vector<ReusableValue>& reusableValues_;
+  const PreviousParse* previous_;
+  static constexpr size_t kNone = SIZE_MAX;
+  size_t recording_ = kNone;     // the token the statement being recorded starts at
+  size_t recordedValues_ = 0;    // values_.size() when it started
+  size_t recordedDiagnostics_ = 0;
+  bool disturbed_ = false; // it reported, repaired, or depended on the state before it
+  size_t hookFiredAt_ = kNone; // where statementStart() last took a name as something else
+  bool guardFired_ = false;
+  size_t reused_ = 0;
+
+public:
+  size_t reused() const { return reused_; }
 };
 
 Node* Parser::run() {
@@ -216,6 +253,7 @@ Node* Parser::run() {
       d.range = tokens_[pos_].range;
       d.message = "the parser could not make progress here (an internal error in rcl)";
       diagnostics_.push_back(std::move(d));
+      guardFired_ = true;
       break;
     }
     const uint16_t symbol = stack_.back();
@@ -237,6 +275,9 @@ Node* Parser::run() {
       checkedStatement_ = pos_;
       statementStart(kind);
       kind = current();
+    }
+    if (atTopLevelBoundary(symbol) && topLevelBoundary()) {
+      continue;
     }
     if (symbol < kTerminalEnd) {
       if (symbol == static_cast<uint16_t>(kind)) {
@@ -267,6 +308,10 @@ Node* Parser::run() {
   }
   while (!marks_.empty()) {
     finish(marks_.back().production); // only after the step guard fired
+  }
+  if (guardFired_) {
+    reusable_.clear(); // a parse that gave up is no base for the next one
+    reusableValues_.clear();
   }
   if (!root_) {
     // The start alternative always has an action, so this is only reached after the guard.
@@ -347,6 +392,9 @@ void Parser::finish(int production) {
                                          values_.size() - mark.valueBase);
   const uint32_t fallback = pos_ > 0 ? tokens_[pos_ - 1].range.end : 0;
   const BuildAction action = ll1::kProductions[production].action;
+  if (action == BuildAction::UnexpectedIndent) {
+    disturbed_ = true; // whether it is reported depends on the error line before it
+  }
   Node* node = builder_.build(action, span, mark.error, fallback);
   if (action == BuildAction::Assign && node->hasError() && !span.empty() && !span.front().node)
       [[unlikely]] {
@@ -413,9 +461,16 @@ SyntaxErrorContext Parser::context() const {
 
 void Parser::statementStart(TokenKind kind) {
   const SyntaxErrorContext c = context();
+  // Both cases below depend on the statement's own tokens only. When one applies, neither this
+  // statement nor the one before it (whose lookahead this is) is reused by a later parse.
+  const auto fired = [this] {
+    hookFiredAt_ = pos_;
+    disturbed_ = true;
+  };
   if (kind == TokenKind::If) {
     if (std::optional<Diagnostic> d = pythonMainGuard(c)) {
       // The condition names Python's module variable: flagged, so the analysis skips it.
+      fired();
       tokens_[pos_ + 1].flags |= TokenHasError;
       report(std::move(*d), /*markError=*/false);
       quietStatement_ = statementStart_;
@@ -429,6 +484,7 @@ void Parser::statementStart(TokenKind kind) {
     // The statement is parsed, and analysed, as the command the name most likely meant: its
     // arguments are checked and it counts for the prerequisites (`SLAM; goto 1, 2, 0;` gives no
     // missing-slam error). Its one syntax error is the unknown name.
+    fired();
     Token& t = tokens_[pos_];
     t.kind = commands_.at(taken->command).tokenKind();
     t.command = taken->command;
@@ -623,6 +679,7 @@ bool Parser::nearLexicalError() const {
 }
 
 void Parser::recover() {
+  disturbed_ = true;
   if (!pending_.empty()) {
     pending_.pop_back(); // an insertion that did not fit after all; drop it
     return;
@@ -701,16 +758,207 @@ void Parser::panic() {
   }
 }
 
+bool Parser::topLevelBoundary() {
+  closeStatement();
+  if (reuseStatement()) {
+    return true;
+  }
+  // Record the statement that starts here, if it can be reused at all: it starts with a real
+  // token of its own (not a stray line end or an unexpected indent) from a parser that is not
+  // recovering, and the name at its start was not taken as something else.
+  const Token& first = tokens_[pos_];
+  recording_ = pos_;
+  recordedValues_ = values_.size();
+  recordedDiagnostics_ = diagnostics_.size();
+  disturbed_ = quiet_ || hookFiredAt_ == pos_ || first.synthetic() ||
+               first.kind == TokenKind::Newline || first.kind == TokenKind::Indent ||
+               first.kind == TokenKind::Dedent || first.kind == TokenKind::EndOfFile;
+  return false;
+}
+
+void Parser::closeStatement() {
+  if (recording_ == kNone) {
+    return;
+  }
+  if (!disturbed_ && diagnostics_.size() == recordedDiagnostics_ && pos_ > recording_) {
+    ReusableStatement r;
+    r.tokenBegin = static_cast<uint32_t>(recording_);
+    r.tokenEnd = static_cast<uint32_t>(pos_);
+    r.valuesBegin = static_cast<uint32_t>(reusableValues_.size());
+    for (size_t i = recordedValues_; i < values_.size(); ++i) {
+      reusableValues_.push_back({values_[i].node, values_[i].token});
+    }
+    r.valuesEnd = static_cast<uint32_t>(reusableValues_.size());
+    r.statementStart = static_cast<uint32_t>(statementStart_);
+    r.lastHeader = static_cast<uint32_t>(lastHeader_);
+    reusable_.push_back(r);
+  }
+  recording_ = kNone;
+}
+
+bool Parser::reuseStatement() {
+  if (previous_ == nullptr || quiet_ || hookFiredAt_ == pos_) {
+    return false;
+  }
+  const std::vector<ReusableStatement>& old = previous_->result.reusable;
+  if (old.empty()) {
+    return false;
+  }
+  const std::vector<Token>& oldTokens = previous_->result.tokens;
+  const uint32_t here = tokens_[pos_].range.begin;
+  // Before the edit a statement is where it was; after it, moved by what the edit added.
+  const int64_t growth =
+      static_cast<int64_t>(source_.size()) - static_cast<int64_t>(previous_->text.size());
+  const int64_t shifts[] = {0, growth};
+  for (size_t k = 0; k < (growth == 0 ? 1U : 2U); ++k) {
+    const int64_t shift = shifts[k];
+    const int64_t at = static_cast<int64_t>(here) - shift;
+    if (at < 0) {
+      continue;
+    }
+    const auto it = std::lower_bound(old.begin(), old.end(), at,
+                                     [&](const ReusableStatement& r, int64_t offset) {
+                                       return oldTokens[r.tokenBegin].range.begin < offset;
+                                     });
+    if (it != old.end() && oldTokens[it->tokenBegin].range.begin == at &&
+        sameStatement(*it, shift)) {
+      adoptStatement(*it, shift);
+      return true;
+    }
+  }
+  return false;
+}
+
+bool Parser::sameStatement(const ReusableStatement& old, int64_t shift) const {
+  const std::vector<Token>& oldTokens = previous_->result.tokens;
+  const size_t count = old.tokenEnd - old.tokenBegin;
+  if (pos_ + count >= tokens_.size()) {
+    return false;
+  }
+  // The bytes it spans, up to its lookahead, and every token with its lookahead's kind: the
+  // parser's steps through it are then the same ones.
+  const uint32_t from = oldTokens[old.tokenBegin].range.begin;
+  const uint32_t to = oldTokens[old.tokenEnd].range.begin;
+  if (to < from || static_cast<int64_t>(to) + shift > static_cast<int64_t>(source_.size()) ||
+      to > previous_->text.size()) {
+    return false;
+  }
+  if (previous_->text.substr(from, to - from) !=
+      std::string_view(source_.text()).substr(static_cast<size_t>(from + shift), to - from)) {
+    return false;
+  }
+  const auto moved = [shift](uint32_t offset) { return static_cast<int64_t>(offset) + shift; };
+  for (size_t i = 0; i <= count; ++i) {
+    const Token& a = oldTokens[old.tokenBegin + i];
+    const Token& b = tokens_[pos_ + i];
+    if (a.kind != b.kind || moved(a.range.begin) != b.range.begin) {
+      return false;
+    }
+    if (i < count && (a.flags != b.flags || a.command != b.command ||
+                      moved(a.range.end) != b.range.end)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+void Parser::adoptStatement(const ReusableStatement& old, int64_t shift) {
+  const std::vector<ReusableValue>& oldValues = previous_->result.reusableValues;
+  const int64_t tokenShift = static_cast<int64_t>(pos_) - old.tokenBegin;
+  const auto movedToken = [tokenShift](uint32_t index) {
+    return static_cast<uint32_t>(static_cast<int64_t>(index) + tokenShift);
+  };
+  ReusableStatement r;
+  r.tokenBegin = static_cast<uint32_t>(pos_);
+  r.tokenEnd = movedToken(old.tokenEnd);
+  r.valuesBegin = static_cast<uint32_t>(reusableValues_.size());
+  for (uint32_t i = old.valuesBegin; i < old.valuesEnd; ++i) {
+    const ReusableValue& v = oldValues[i];
+    ParseValue value{nullptr, 0};
+    if (v.node != nullptr) {
+      value.node = copyTree(v.node, shift);
+    } else {
+      value.token = movedToken(v.token);
+    }
+    values_.push_back(value);
+    reusableValues_.push_back({value.node, value.token});
+  }
+  r.valuesEnd = static_cast<uint32_t>(reusableValues_.size());
+  r.statementStart = movedToken(old.statementStart);
+  // The parser's state after the statement, as parsing it would have left it.
+  pos_ = r.tokenEnd;
+  statementStart_ = r.statementStart;
+  if (old.lastHeader >= old.tokenBegin) {
+    lastHeader_ = movedToken(old.lastHeader);
+  }
+  r.lastHeader = static_cast<uint32_t>(lastHeader_);
+  quiet_ = false; // its first token was real and matched
+  reusable_.push_back(r);
+  ++reused_;
+}
+
+Node* Parser::copyTree(const Node* root, int64_t shift) {
+  // An explicit stack, as everywhere else: a statement may nest 100 000 levels deep.
+  const std::string_view oldText = previous_->text;
+  const std::string_view newText = source_.text();
+  const auto copyOne = [&](const Node* from) {
+    Node* to = tree_.newNode(from->kind, {static_cast<uint32_t>(from->range.begin + shift),
+                                          static_cast<uint32_t>(from->range.end + shift)});
+    to->op = from->op;
+    to->flags = from->flags;
+    to->command = from->command;
+    to->number = from->number;
+    if (!from->text.empty()) {
+      const char* data = from->text.data();
+      if (data >= oldText.data() && data + from->text.size() <= oldText.data() + oldText.size()) {
+        const auto offset = static_cast<size_t>(data - oldText.data() + shift);
+        to->text = newText.substr(offset, from->text.size());
+      } else {
+        to->text = tree_.keep(std::string(from->text)); // a decoded string the old tree kept
+      }
+    }
+    return to;
+  };
+  Node* result = copyOne(root);
+  std::vector<std::pair<const Node*, Node*>> stack{{root, result}};
+  while (!stack.empty()) {
+    const auto [from, to] = stack.back();
+    stack.pop_back();
+    if (from->children.empty()) {
+      continue;
+    }
+    to->children = tree_.newChildren(from->children.size());
+    for (size_t i = 0; i < from->children.size(); ++i) {
+      const Node* child = from->children[i];
+      if (child == nullptr) {
+        to->children[i] = nullptr;
+        continue;
+      }
+      Node* copy = copyOne(child);
+      to->children[i] = copy;
+      stack.emplace_back(child, copy);
+    }
+  }
+  return result;
+}
+
 } // namespace
 
 ParseResult parse(const SourceText& source, const CommandTable& commands) {
+  return parse(source, commands, nullptr);
+}
+
+ParseResult parse(const SourceText& source, const CommandTable& commands,
+                  const PreviousParse* previous) {
   ParseResult result;
   LexResult lexed = lex(source, commands);
   result.tokens = std::move(lexed.tokens);
   result.diagnostics = std::move(lexed.diagnostics);
-  Parser parser(source, commands, result.tokens, result.tree, result.diagnostics);
+  Parser parser(source, commands, result.tokens, result.tree, result.diagnostics, result.reusable,
+                result.reusableValues, previous);
   result.tree.setRoot(parser.run());
   result.omittedErrors = parser.omitted();
+  result.reusedStatements = parser.reused();
   sortDiagnostics(result.diagnostics);
   return result;
 }

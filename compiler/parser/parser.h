@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "diagnostics/diagnostic.h"
@@ -19,6 +20,25 @@
 
 namespace rcl {
 
+/// A top-level statement (or the statements of one top-level line) whose parse may be reused
+/// by the next parse of an edited text: the parser reached it at the top level with nothing
+/// pending, and parsing it reported nothing, repaired nothing and asked nothing of the text
+/// around it. Indexes are into its ParseResult's tokens and reusableValues.
+struct ReusableStatement {
+  uint32_t tokenBegin = 0;
+  uint32_t tokenEnd = 0; // tokens[tokenEnd] is the lookahead that ended it
+  uint32_t valuesBegin = 0;
+  uint32_t valuesEnd = 0;
+  uint32_t statementStart = 0; // the parser's state after it: where the next statement starts
+  uint32_t lastHeader = 0;     // and the last header token, when it is inside the statement
+};
+
+/// What a reusable statement left on the parser's value stack: a node, or a token (its index).
+struct ReusableValue {
+  const Node* node = nullptr;
+  uint32_t token = 0;
+};
+
 struct ParseResult {
   SyntaxTree tree;
   std::vector<Token> tokens;
@@ -27,6 +47,19 @@ struct ParseResult {
   /// Syntax errors past kMaxSyntaxDiagnostics: counted, not kept, so a file of a million
   /// mistakes costs bounded memory. Compilation adds them to what it reports as omitted.
   uint64_t omittedErrors = 0;
+  /// The top-level statements a later parse may reuse (see PreviousParse), in source order.
+  std::vector<ReusableStatement> reusable;
+  std::vector<ReusableValue> reusableValues;
+  /// How many of them this parse copied from the previous one instead of parsing.
+  size_t reusedStatements = 0;
+};
+
+/// The parse of the text before an edit, for an incremental parse. `text` is the text it was
+/// parsed from (its string views point into it, so it must still be alive) and it must have
+/// been parsed with the same command table.
+struct PreviousParse {
+  const ParseResult& result;
+  std::string_view text;
 };
 
 /// Most syntax errors one parse keeps (the lexer keeps as many, kMaxLexDiagnostics).
@@ -35,5 +68,16 @@ inline constexpr size_t kMaxSyntaxDiagnostics = 10000;
 /// Lexes and parses `source`. `commands` decides which names are commands (a robot profile may
 /// add some); the tree's Command and Query nodes index into it.
 ParseResult parse(const SourceText& source, const CommandTable& commands = CommandTable::builtin());
+
+/// The same, reusing the top-level statements of `previous` that the edit did not touch (the
+/// language server, on every keystroke). The text is lexed in full; at each top-level statement
+/// boundary, a statement of the previous parse at the same place before the edit or shifted by
+/// it, whose bytes and tokens are the same and whose lookahead token is of the same kind, is
+/// copied into the new tree instead of parsed. Reuse is limited to statements whose parse
+/// depended on nothing but their own tokens (ReusableStatement), so the result is exactly what
+/// parse() gives: tests/unit/parser/incremental_parse_test.cpp checks it after thousands of
+/// random edits.
+ParseResult parse(const SourceText& source, const CommandTable& commands,
+                  const PreviousParse* previous);
 
 } // namespace rcl

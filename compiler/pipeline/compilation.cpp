@@ -2,10 +2,26 @@
 
 namespace rcl {
 
+namespace {
+
+ParseResult parseAfter(const SourceText& source, const CommandTable& commands,
+                       const Compilation* previous) {
+  if (previous == nullptr || &previous->commands() != &commands) {
+    return parse(source, commands);
+  }
+  const PreviousParse before{previous->parse(), previous->source().text()};
+  return parse(source, commands, &before);
+}
+
+} // namespace
+
 Compilation::Compilation(SourceText source, CompileOptions options)
+    : Compilation(std::move(source), options, nullptr) {}
+
+Compilation::Compilation(SourceText source, CompileOptions options, const Compilation* previous)
     : source_(std::move(source)),
       commands_(options.commands ? options.commands : &CommandTable::builtin()),
-      parse_(rcl::parse(source_, *commands_)),
+      parse_(parseAfter(source_, *commands_, previous)),
       semantics_(analyse(source_, parse_, *commands_, options.warnings)) {
   // Every phase runs on every program (spec section 6); each skips what an earlier phase
   // already reported.

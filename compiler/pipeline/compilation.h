@@ -30,6 +30,11 @@ struct CompileOptions {
 class Compilation {
 public:
   Compilation(SourceText source, CompileOptions options = {});
+  /// The same, parsing incrementally: the top-level statements `previous` (the compilation of
+  /// the text before an edit) parsed and the edit left alone are reused (parser.h, PreviousParse).
+  /// The result is the one the constructor above gives; `previous` is only read, and only
+  /// during construction. It is ignored when it was compiled with another command table.
+  Compilation(SourceText source, CompileOptions options, const Compilation* previous);
 
   const SourceText& source() const { return source_; }
   const CommandTable& commands() const { return *commands_; }

@@ -1,7 +1,8 @@
 #pragma once
-// One version of one document, compiled. A snapshot is immutable and rebuilt from scratch on
-// every change: the whole pipeline on a 10k-line program takes a few milliseconds (lsp/README.md
-// has the measurement), so there is no incremental state that could go stale.
+// One version of one document, compiled. A snapshot is immutable. A new version is compiled
+// given the snapshot before it: its parse reuses the top-level statements the edit did not
+// touch (Compilation's incremental constructor), and the result is exactly what compiling the
+// text from scratch gives, so there is no incremental state that could go stale.
 
 #include "pipeline/compilation.h"
 
@@ -25,10 +26,11 @@ struct Snapshot {
 };
 
 /// Compiles `text`; `path` names the file in diagnostics and LLM feedback. `commands` null
-/// means the built-in table.
+/// means the built-in table. `previous`, when given, is an earlier snapshot of the same document
+/// whose parse may be reused (only read while this runs).
 std::shared_ptr<const Snapshot> buildSnapshot(std::string uri, std::string path, int64_t version,
                                               std::string text,
                                               std::shared_ptr<const CommandTable> commands,
-                                              bool warnings);
+                                              bool warnings, const Snapshot* previous = nullptr);
 
 } // namespace rcl::lsp

@@ -10,6 +10,7 @@ void DocumentStore::open(const std::string& uri, int64_t version, std::string te
   document.text = std::move(text);
   document.path = pathFromUri(uri).value_or(uri);
   document.snapshot.reset();
+  document.previous.reset();
 }
 
 ChangeResult DocumentStore::change(const std::string& uri, int64_t version,
@@ -34,11 +35,18 @@ ChangeResult DocumentStore::change(const std::string& uri, int64_t version,
     const SourceText& source = current ? document.snapshot->source() : fresh;
     const TextRange bytes = byteRange(source, *change.range, encoding);
     document.text.replace(bytes.begin, bytes.size(), change.text);
-    document.snapshot.reset();
+    retire(document);
   }
   document.version = version;
-  document.snapshot.reset();
+  retire(document);
   return ChangeResult::Applied;
+}
+
+void DocumentStore::retire(Document& document) {
+  if (document.snapshot) {
+    document.previous = std::move(document.snapshot);
+  }
+  document.snapshot.reset();
 }
 
 bool DocumentStore::close(const std::string& uri) {
@@ -68,8 +76,10 @@ std::shared_ptr<const Snapshot> DocumentStore::snapshot(const std::string& uri) 
   }
   Document& document = it->second;
   if (!document.snapshot) {
-    document.snapshot =
-        buildSnapshot(uri, document.path, document.version, document.text, commands_, warnings_);
+    document.snapshot = buildSnapshot(uri, document.path, document.version, document.text,
+                                      commands_, warnings_, document.previous.get());
+    document.previous.reset(); // the new one is the base of the next
+
   }
   return document.snapshot;
 }
@@ -80,6 +90,7 @@ void DocumentStore::setCompileSettings(std::shared_ptr<const CommandTable> comma
   warnings_ = warnings;
   for (auto& [uri, document] : documents_) {
     document.snapshot.reset();
+    document.previous.reset(); // compiled with other settings: not a base (another table)
   }
 }
 

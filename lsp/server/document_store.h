@@ -52,7 +52,13 @@ private:
     std::string text;
     std::string path; // the file path for diagnostics (the URI when it names no file)
     std::shared_ptr<const Snapshot> snapshot; // of this version, or null until asked for
+    /// The last snapshot built, of an older version, kept until the next one is built so that
+    /// one can reuse its parse; null after a settings change.
+    std::shared_ptr<const Snapshot> previous;
   };
+
+  /// The text changed: its snapshot, if any, becomes the base of the next one.
+  static void retire(Document& document);
 
   std::map<std::string, Document, std::less<>> documents_;
   std::shared_ptr<const CommandTable> commands_;
