@@ -177,8 +177,7 @@ private:
   // boundary when the statement list of the program is on top of the stack and nothing else is
   // open: every statement starts from the same parser state there.
   bool atTopLevelBoundary(uint16_t symbol) const {
-    return symbol == kStatementList && stack_.size() == 3 && marks_.size() == 1 &&
-           pending_.empty();
+    return symbol == kStatementList && stack_.size() == 3 && marks_.size() == 1 && pending_.empty();
   }
   /// At a boundary: ends the statement recorded since the last one, reuses the previous
   /// parse's statement here if there is one (true: the parser is then past it), or starts
@@ -225,10 +224,10 @@ private:
   std::vector<ReusableValue>& reusableValues_;
   const PreviousParse* previous_;
   static constexpr size_t kNone = SIZE_MAX;
-  size_t recording_ = kNone;     // the token the statement being recorded starts at
-  size_t recordedValues_ = 0;    // values_.size() when it started
+  size_t recording_ = kNone;  // the token the statement being recorded starts at
+  size_t recordedValues_ = 0; // values_.size() when it started
   size_t recordedDiagnostics_ = 0;
-  bool disturbed_ = false; // it reported, repaired, or depended on the state before it
+  bool disturbed_ = false;     // it reported, repaired, or depended on the state before it
   size_t hookFiredAt_ = kNone; // where statementStart() last took a name as something else
   bool guardFired_ = false;
   size_t reused_ = 0;
@@ -854,8 +853,8 @@ bool Parser::sameStatement(const ReusableStatement& old, int64_t shift) const {
     if (a.kind != b.kind || moved(a.range.begin) != b.range.begin) {
       return false;
     }
-    if (i < count && (a.flags != b.flags || a.command != b.command ||
-                      moved(a.range.end) != b.range.end)) {
+    if (i < count &&
+        (a.flags != b.flags || a.command != b.command || moved(a.range.end) != b.range.end)) {
       return false;
     }
   }

@@ -7,16 +7,16 @@
 // missing ';' or ':' is inserted, an empty block is opened and closed) or resynchronises at ';',
 // the end of the line or a dedent, so one pass reports every syntax error without cascades.
 
-#include <cstddef>
-#include <cstdint>
-#include <string_view>
-#include <vector>
-
 #include "diagnostics/diagnostic.h"
 #include "grammar/command_table.h"
 #include "lexer/token.h"
 #include "parser/ast.h"
 #include "source/source_text.h"
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+#include <vector>
 
 namespace rcl {
 

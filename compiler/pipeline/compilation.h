@@ -8,10 +8,6 @@
 // not pay for it (it was 7 % of a keystroke); codegen's users, the verifier, `rclc cfg` and
 // rcl.showCfg do.
 
-#include <memory>
-#include <mutex>
-#include <vector>
-
 #include "cfg/cfg.h"
 #include "diagnostics/diagnostic.h"
 #include "grammar/command_table.h"
@@ -19,12 +15,17 @@
 #include "sema/analyzer.h"
 #include "source/source_text.h"
 
+#include <memory>
+#include <mutex>
+#include <vector>
+
 namespace rcl {
 
 struct CompileOptions {
   const CommandTable* commands = nullptr; // nullptr: the built-in table
   bool warnings = true;                   // report warnings (unused variable, ...)
-  size_t maxDiagnostics = DiagnosticCap::kDefaultLimit;         // more are counted, not kept (hostile input)
+  size_t maxDiagnostics =
+      DiagnosticCap::kDefaultLimit; // more are counted, not kept (hostile input)
 };
 
 class Compilation {

@@ -79,7 +79,6 @@ std::shared_ptr<const Snapshot> DocumentStore::snapshot(const std::string& uri) 
     document.snapshot = buildSnapshot(uri, document.path, document.version, document.text,
                                       commands_, warnings_, document.previous.get());
     document.previous.reset(); // the new one is the base of the next
-
   }
   return document.snapshot;
 }

@@ -4,12 +4,11 @@
 // tokens, the tree, every diagnostic of the compilation and the statements recorded for the
 // next reuse equal those of compiling the new text from scratch. Each edit's incremental
 // compilation is the base of the next, as in the language server.
-#include <gtest/gtest.h>
-
 #include "diagnostics/render.h"
 #include "pipeline/compilation.h"
 #include "programs/program_generator.h"
 
+#include <gtest/gtest.h>
 #include <memory>
 #include <random>
 #include <sstream>
@@ -92,16 +91,32 @@ public:
   explicit Editor(uint32_t seed) : random_(seed) {}
 
   std::string edit(const std::string& text, std::string& description) {
-    static const std::vector<std::string> kCharacters = {
-        " ", "\t", "\n", "(", ")", "[", "]", ":", ";", "\"", "'", "#", "x", "1", "=", ",", "+",
-        ".", "-", "\\", "\r", "{", "é"};
-    static const std::vector<std::string> kSnippets = {
-        "if x:\n",          "    ",           "say 1;\n",        "elif y > 2:\n",
-        "else:\n",          "graps \"cup\";\n", "\"\"\"",          "for i in [1, 2]:\n",
-        "while True:\n",    "    pass;\n",    "x = (1 +\n",      "]\n",
-        "if __name__ == \"__main__\":\n",     "y = \"unterminated\n", "goto 1, 2, 0;",
-        "SLAM;\n",          "x, y = 1, 2;\n", "break;\n",        "  ",
-        "def main():\n",    "\n\n",           "# a comment\n",    "objs = get_objects;\n"};
+    static const std::vector<std::string> kCharacters = {" ", "\t", "\n", "(",  ")",  "[", "]", ":",
+                                                         ";", "\"", "'",  "#",  "x",  "1", "=", ",",
+                                                         "+", ".",  "-",  "\\", "\r", "{", "é"};
+    static const std::vector<std::string> kSnippets = {"if x:\n",
+                                                       "    ",
+                                                       "say 1;\n",
+                                                       "elif y > 2:\n",
+                                                       "else:\n",
+                                                       "graps \"cup\";\n",
+                                                       "\"\"\"",
+                                                       "for i in [1, 2]:\n",
+                                                       "while True:\n",
+                                                       "    pass;\n",
+                                                       "x = (1 +\n",
+                                                       "]\n",
+                                                       "if __name__ == \"__main__\":\n",
+                                                       "y = \"unterminated\n",
+                                                       "goto 1, 2, 0;",
+                                                       "SLAM;\n",
+                                                       "x, y = 1, 2;\n",
+                                                       "break;\n",
+                                                       "  ",
+                                                       "def main():\n",
+                                                       "\n\n",
+                                                       "# a comment\n",
+                                                       "objs = get_objects;\n"};
     const size_t at = position(text);
     std::string next = text;
     switch (pick(8)) {
@@ -166,7 +181,9 @@ public:
   }
 
 private:
-  size_t pick(size_t n) { return n == 0 ? 0 : std::uniform_int_distribution<size_t>(0, n - 1)(random_); }
+  size_t pick(size_t n) {
+    return n == 0 ? 0 : std::uniform_int_distribution<size_t>(0, n - 1)(random_);
+  }
   size_t position(const std::string& text) {
     if (text.empty()) {
       return 0;
@@ -243,8 +260,8 @@ void typeEdits(const std::string& start, uint32_t seed, int edits, CompileOption
         std::make_unique<Compilation>(SourceText("t.rcl", next), options, previous.get());
     const Compilation full(SourceText("t.rcl", next), options);
     expectSame(*incremental, full,
-               "seed " + std::to_string(seed) + ", edit " + std::to_string(i) + ": " +
-                   description + "\n--- text ---\n" + next);
+               "seed " + std::to_string(seed) + ", edit " + std::to_string(i) + ": " + description +
+                   "\n--- text ---\n" + next);
     if (::testing::Test::HasFatalFailure()) {
       return;
     }
