@@ -906,8 +906,11 @@ Node* Parser::copyTree(const Node* root, int64_t shift) {
     to->op = from->op;
     to->flags = from->flags;
     to->command = from->command;
-    to->number = from->number;
-    if (!from->text.empty()) {
+    // number and text share their bytes (ast.h): copy the one this kind of node holds.
+    if (from->kind == NodeKind::Number || from->kind == NodeKind::Bool) {
+      to->number = from->number;
+    } else if ((from->kind == NodeKind::Name || from->kind == NodeKind::String) &&
+               !from->text.empty()) {
       const char* data = from->text.data();
       if (data >= oldText.data() && data + from->text.size() <= oldText.data() + oldText.size()) {
         const auto offset = static_cast<size_t>(data - oldText.data() + shift);
