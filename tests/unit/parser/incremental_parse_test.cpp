@@ -18,13 +18,17 @@
 namespace rcl::testing {
 namespace {
 
-/// Every field of every node, in walk order: dumpTree leaves out flags and numbers.
+/// Every field of every node, in walk order: dumpTree leaves out flags and numbers. number and
+/// text share their bytes (ast.h), so each is read only on the kinds that hold it.
 std::string describeTree(const Node* root) {
   std::ostringstream out;
   walkTree(root, 0, [&](const Node* n, int& depth) {
+    const bool holdsNumber = n->kind == NodeKind::Number || n->kind == NodeKind::Bool;
+    const bool holdsText = n->kind == NodeKind::Name || n->kind == NodeKind::String;
     out << depth << ' ' << toString(n->kind) << ' ' << toString(n->op) << ' '
         << static_cast<int>(n->flags) << ' ' << n->command << ' ' << n->range.begin << '-'
-        << n->range.end << ' ' << n->number << " [" << n->text << "] " << n->children.size();
+        << n->range.end << ' ' << (holdsNumber ? n->number : 0) << " ["
+        << (holdsText ? n->text : std::string_view()) << "] " << n->children.size();
     for (const Node* child : n->children) {
       out << (child == nullptr ? " null" : "");
     }
