@@ -119,6 +119,15 @@ std::optional<std::vector<Pose2D>> omplSe2Path(const OccupancyGrid& map, const F
   to->setXY(goal.x, goal.y);
   to->setYaw(wrapAngle(goal.yaw));
   setup.setStartAndGoalStates(from, to);
+  // RRT-Connect needs a valid start and goal. With an invalid goal it finds nothing, but only
+  // after OMPL's nextGoal has slept a millisecond per condition check while waiting for a valid
+  // one: 4000 iterations were four seconds of wall time for no answer (an approach tries many
+  // candidate poses). Deciding it here gives the same answer at once.
+  const ob::SpaceInformationPtr& si = setup.getSpaceInformation();
+  if (!si->satisfiesBounds(from.get()) || !si->isValid(from.get()) ||
+      !si->satisfiesBounds(to.get()) || !si->isValid(to.get())) {
+    return std::nullopt;
+  }
 
   // RRT-Connect evaluates the condition once per iteration: an iteration count, not a clock,
   // so the same call gives the same answer on any machine; the cancellation is polled every 64.
