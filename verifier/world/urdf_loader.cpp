@@ -4,6 +4,7 @@
 #include "world/file_io.h"
 #include "world/load_error.h"
 
+#include <algorithm>
 #include <cmath>
 #include <console_bridge/console.h>
 #include <map>
@@ -531,6 +532,15 @@ RobotModel parseRobotModel(std::string_view urdfXml, const RobotSpec& spec) {
                         ", larger than the limit of " + detail::formatBytes(kMaxUrdfBytes));
   }
   const std::string xml(urdfXml);
+  // urdfdom passes some text of the file to console_bridge as a printf format: a '%' there makes
+  // it read arguments that do not exist (the URDF fuzzer crashed it so). Refused before parsing.
+  if (const size_t percent = xml.find('%'); percent != std::string::npos) {
+    const auto line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(percent), '\n');
+    throw LoadError(file, "",
+                    "not a valid URDF: '%' on line " + std::to_string(line) +
+                        " (urdfdom cannot report errors about text holding '%'); "
+                        "remove it");
+  }
   if (const std::string problem = jointTreeProblem(xml); !problem.empty()) {
     throw LoadError(file, "", "not a valid URDF: " + problem);
   }
