@@ -1,5 +1,7 @@
 #include "transport/byte_reader.h"
 
+#include "support/ascii.h"
+
 #include <algorithm>
 #include <array>
 #include <vector>
@@ -8,10 +10,6 @@ namespace rcl::lsp {
 namespace {
 
 using Traits = std::streambuf::traits_type;
-
-char lowerAscii(char c) {
-  return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
-}
 
 constexpr std::size_t kChunkBytes = std::size_t{64} * 1024;
 

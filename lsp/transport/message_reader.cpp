@@ -1,5 +1,6 @@
 #include "transport/message_reader.h"
 
+#include "support/ascii.h"
 #include "support/trim.h"
 #include "transport/logger.h"
 
@@ -17,10 +18,6 @@ constexpr std::string_view kLengthHeader = "content-length:";
 /// A header line or a transcript line without its spaces, tabs and a CRLF's '\r'.
 std::string_view trim(std::string_view text) {
   return trimmed(text, " \t\r");
-}
-
-char lowerAscii(char c) {
-  return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
 }
 
 bool equalsIgnoringCase(std::string_view a, std::string_view b) {

@@ -6,7 +6,9 @@
 #include "world/occupancy_grid.h"
 #include "world/pose2d.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 
 namespace rcl::verifier::motion {
@@ -35,6 +37,14 @@ inline Cell cellOf(const OccupancyGrid& map, double gx, double gy) {
     return static_cast<int>(std::fmax(-kLimit, std::fmin(kLimit, std::floor(v))));
   };
   return {clamp(gx / map.resolution()), clamp(gy / map.resolution())};
+}
+
+/// The octile distance in cells: the length of the shortest 8-connected path between two cells
+/// of an empty grid, the heuristic of both grid searches (grid_search.cpp, lattice.cpp).
+inline double octile(int dx, int dy) {
+  const int a = std::abs(dx);
+  const int b = std::abs(dy);
+  return std::max(a, b) + (std::numbers::sqrt2 - 1) * std::min(a, b);
 }
 
 } // namespace rcl::verifier::motion

@@ -1,5 +1,7 @@
 #include "motion/grid_search.h"
 
+#include "motion/grid_frame.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -40,12 +42,6 @@ struct Scratch {
 // points expanded on a large cluttered map, for a path at most this factor longer than the
 // shortest.
 constexpr double kHeuristicWeight = 1.5;
-
-double octile(int dx, int dy) {
-  const int a = std::abs(dx);
-  const int b = std::abs(dy);
-  return std::max(a, b) + (std::sqrt(2.0) - 1) * std::min(a, b);
-}
 
 } // namespace
 

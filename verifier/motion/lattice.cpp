@@ -105,12 +105,6 @@ private:
   int shift_ = 64;
 };
 
-double octile(int dx, int dy) {
-  const int a = std::abs(dx);
-  const int b = std::abs(dy);
-  return std::max(a, b) + (std::sqrt(2.0) - 1) * std::min(a, b);
-}
-
 } // namespace
 
 struct Lattice::Stencils {
