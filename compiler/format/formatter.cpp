@@ -4,8 +4,8 @@
 // they are never written as such.
 #include "format/formatter.h"
 
-#include "lexer/comments.h"
 #include "format/spacing.h"
+#include "lexer/comments.h"
 
 #include <algorithm>
 #include <climits>
@@ -21,11 +21,6 @@ constexpr int kIndentWidth = 4;
 /// Lines that continue a bracketed expression (only after a comment inside the brackets) are
 /// indented two levels deeper, so they never line up with a block's body.
 constexpr int kContinuationIndent = 2 * kIndentWidth;
-
-bool isLayout(TokenKind kind) {
-  return kind == TokenKind::Newline || kind == TokenKind::Indent || kind == TokenKind::Dedent ||
-         kind == TokenKind::EndOfFile;
-}
 
 bool hasLexicalOrSyntaxError(const Compilation& compilation) {
   for (const Diagnostic& d : compilation.parse().diagnostics) {

@@ -2,10 +2,10 @@
 // Tokens of RCL (spec section 2). The grammar in grammar/rcl.grammar names these kinds as its
 // terminals; the grammar tool fails the build if it names a kind that does not exist here.
 
+#include "source/source_text.h"
+
 #include <cstdint>
 #include <string_view>
-
-#include "source/source_text.h"
 
 namespace rcl {
 
@@ -32,12 +32,12 @@ namespace rcl {
   X(Break, "'break'", "'break'")                                                                   \
   X(Continue, "'continue'", "'continue'")                                                          \
   X(Pass, "'pass'", "'pass'")                                                                      \
-  /* Commands and perception keywords come from the command table; the kind says their shape. */ \
-  X(Command0, "COMMAND0", "command")      /* slam [()] */                                          \
-  X(Command1, "COMMAND1", "command")      /* forward expr */                                       \
-  X(Command3, "COMMAND3", "command")      /* goto expr [, expr, expr] */                           \
-  X(Query0, "QUERY0", "perception call")  /* get_objects [()] */                                   \
-  X(Query1, "QUERY1", "perception call")  /* get_position ( expr ) */                              \
+  /* Commands and perception keywords come from the command table; the kind says their shape. */   \
+  X(Command0, "COMMAND0", "command")     /* slam [()] */                                           \
+  X(Command1, "COMMAND1", "command")     /* forward expr */                                        \
+  X(Command3, "COMMAND3", "command")     /* goto expr [, expr, expr] */                            \
+  X(Query0, "QUERY0", "perception call") /* get_objects [()] */                                    \
+  X(Query1, "QUERY1", "perception call") /* get_position ( expr ) */                               \
   X(Plus, "'+'", "'+'")                                                                            \
   X(Minus, "'-'", "'-'")                                                                           \
   X(Star, "'*'", "'*'")                                                                            \
@@ -91,6 +91,20 @@ struct Token {
   bool hasError() const { return (flags & TokenHasError) != 0; }
   bool synthetic() const { return (flags & TokenSynthetic) != 0; }
 };
+
+/// The layout tokens the lexer makes of line structure: NEWLINE, INDENT, DEDENT and the end of
+/// the file. Folding, symbols and the formatter skip them to find the text's own tokens.
+inline bool isLayout(TokenKind kind) {
+  return kind == TokenKind::Newline || kind == TokenKind::Indent || kind == TokenKind::Dedent ||
+         kind == TokenKind::EndOfFile;
+}
+
+static_assert(kTokenKindCount <= 64, "tokenBit: a set of kinds is one 64-bit word");
+
+/// The kind as one bit of a 64-bit set of kinds.
+constexpr uint64_t tokenBit(TokenKind kind) {
+  return uint64_t{1} << static_cast<int>(kind);
+}
 
 inline bool isCommandKind(TokenKind kind) {
   return kind == TokenKind::Command0 || kind == TokenKind::Command1 ||

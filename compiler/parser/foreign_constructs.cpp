@@ -52,22 +52,6 @@ std::string lower(std::string_view word) {
   return out;
 }
 
-Diagnostic make(std::string_view code, TextRange range, std::string message, std::string hint) {
-  return makeDiagnostic(Phase::Syntactic, Severity::Error, code, range, std::move(message),
-                        std::move(hint));
-}
-
-/// The same, offering `fix` when there is one. By reference, so that a hint worded from `fix`
-/// in the same call still sees it: the fix is moved only once every argument is evaluated.
-Diagnostic make(std::string_view code, TextRange range, std::string message, std::string hint,
-                std::optional<FixIt>&& fix) {
-  Diagnostic d = make(code, range, std::move(message), std::move(hint));
-  if (fix) {
-    d.fixes.push_back(std::move(*fix));
-  }
-  return d;
-}
-
 /// Everything the constructs below need to read the tokens around the error.
 struct Reader {
   const SyntaxErrorContext& c;
@@ -223,7 +207,8 @@ std::optional<Diagnostic> foreignHeader(const Reader& r) {
   if (block) {
     hint += "; the indented lines below are checked as ordinary statements";
   }
-  return make(codes::ForeignBlock, range, std::move(message), std::move(hint), std::move(fix));
+  return syntaxError(codes::ForeignBlock, range, std::move(message), std::move(hint),
+                     std::move(fix));
 }
 
 // --- statements starting with a word of another language -------------------------------------
@@ -265,13 +250,13 @@ std::optional<Diagnostic> pythonStatement(const Reader& r) {
   std::optional<Diagnostic> d;
   std::optional<FixIt> fix;
   if (word == "import" || word == "from") {
-    d = make(codes::ForeignStatement, range, "RCL has no modules to import",
-             "delete the line: the commands and perception calls are always there");
+    d = syntaxError(codes::ForeignStatement, range, "RCL has no modules to import",
+                    "delete the line: the commands and perception calls are always there");
     fix = removal("Delete the line");
   } else if (word == "return") {
-    d = make(codes::ForeignStatement, range,
-             "RCL has no functions, so 'return' has nothing to return from",
-             "delete it; to leave a loop early use 'break'");
+    d = syntaxError(codes::ForeignStatement, range,
+                    "RCL has no functions, so 'return' has nothing to return from",
+                    "delete it; to leave a loop early use 'break'");
     if (lastInBlock(r, span)) {
       fix = removal("Delete the line");
     }
@@ -298,33 +283,34 @@ std::optional<Diagnostic> pythonStatement(const Reader& r) {
         hint += ", e.g. '" + example + "'";
       }
     }
-    d = make(codes::ForeignStatement, range, "RCL has no 'assert'", std::move(hint));
+    d = syntaxError(codes::ForeignStatement, range, "RCL has no 'assert'", std::move(hint));
   } else if (word == "del" || word == "global" || word == "nonlocal") {
-    d = make(codes::ForeignStatement, range,
-             word == "del" ? std::string("RCL has no 'del': a variable keeps its value")
-                           : "RCL has no '" + shown + "': every variable is visible everywhere",
-             "delete the line");
+    d = syntaxError(codes::ForeignStatement, range,
+                    word == "del"
+                        ? std::string("RCL has no 'del': a variable keeps its value")
+                        : "RCL has no '" + shown + "': every variable is visible everywhere",
+                    "delete the line");
     fix = removal("Delete the line");
   } else if (word == "raise" || word == "throw") {
-    d = make(codes::ForeignStatement, range, "RCL has no exceptions to raise",
-             "say what went wrong with 'say', and leave a loop with 'break'");
+    d = syntaxError(codes::ForeignStatement, range, "RCL has no exceptions to raise",
+                    "say what went wrong with 'say', and leave a loop with 'break'");
   } else if (word == "yield") {
-    d = make(codes::ForeignStatement, range, "RCL has no generators: 'yield' does nothing",
-             "use the value where it is needed");
+    d = syntaxError(codes::ForeignStatement, range, "RCL has no generators: 'yield' does nothing",
+                    "use the value where it is needed");
   } else if ((word == "exit" || word == "quit") && r.kind(start + 1) != TokenKind::LParen) {
-    d = make(codes::UnknownFunction, range,
-             "RCL has no '" + shown + "': a program ends after its last statement",
-             "delete it; to leave a loop early use 'break'");
+    d = syntaxError(codes::UnknownFunction, range,
+                    "RCL has no '" + shown + "': a program ends after its last statement",
+                    "delete it; to leave a loop early use 'break'");
     if (span.last == start && lastInProgram(r, span)) {
       fix = removal("Delete the line");
     }
   } else if ((word == "end" || word == "endif" || word == "endwhile" || word == "endfor" ||
               word == "done" || word == "fi" || word == "wend" || word == "next") &&
              span.last <= start + 1) {
-    d = make(codes::ForeignStatement, range,
-             "RCL has no '" + std::string(r.text(start, span.last)) +
-                 "': a block ends where its indentation ends",
-             "delete the line");
+    d = syntaxError(codes::ForeignStatement, range,
+                    "RCL has no '" + std::string(r.text(start, span.last)) +
+                        "': a block ends where its indentation ends",
+                    "delete the line");
     fix = removal("Delete the line");
   } else if ((word == "let" || word == "var" || word == "const" || word == "local" ||
               word == "int" || word == "float" || word == "str" || word == "bool" ||
@@ -334,10 +320,10 @@ std::optional<Diagnostic> pythonStatement(const Reader& r) {
     const bool type =
         word != "let" && word != "var" && word != "const" && word != "local" && word != "dim";
     fix = r.rewrite(start, assignment, "Remove '" + shown + "'");
-    d = make(codes::ForeignStatement, range,
-             type ? "RCL variables have no declared type: '" + shown + "' is not needed"
-                  : "RCL declares no variables: '" + shown + "' is not needed",
-             "assign the variable directly: '" + assignment + ";'");
+    d = syntaxError(codes::ForeignStatement, range,
+                    type ? "RCL variables have no declared type: '" + shown + "' is not needed"
+                         : "RCL declares no variables: '" + shown + "' is not needed",
+                    "assign the variable directly: '" + assignment + ";'");
   } else {
     return std::nullopt;
   }
@@ -387,9 +373,9 @@ std::optional<Diagnostic> compoundAssignment(const Reader& r) {
   } else {
     return std::nullopt;
   }
-  Diagnostic d = make(codes::CompoundAssignment, r.range(at, adjacent ? at + 1 : at),
-                      "RCL has no '" + written + "': assign the new value with '='",
-                      "write '" + assignment + ";'");
+  Diagnostic d = syntaxError(codes::CompoundAssignment, r.range(at, adjacent ? at + 1 : at),
+                             "RCL has no '" + written + "': assign the new value with '='",
+                             "write '" + assignment + ";'");
   if (auto fix = r.rewrite(start, assignment, "Write '" + assignment + ";'")) {
     d.fixes.push_back(std::move(*fix));
   }
@@ -493,10 +479,10 @@ std::optional<Diagnostic> multipleAssignment(const Reader& r) {
   if (!replacement.empty()) {
     fix = r.rewrite(start, replacement, "Assign one variable at a time");
   }
-  return make(codes::MultipleAssignment, r.range(start, span.last), std::move(message),
-              fix ? "write one assignment per variable: '" + replacement + ";'"
-                  : std::string("write one assignment per variable, e.g. 'x = 1; y = 2;'"),
-              std::move(fix));
+  return syntaxError(codes::MultipleAssignment, r.range(start, span.last), std::move(message),
+                     fix ? "write one assignment per variable: '" + replacement + ";'"
+                         : std::string("write one assignment per variable, e.g. 'x = 1; y = 2;'"),
+                     std::move(fix));
 }
 
 // --- keyword arguments ----------------------------------------------------------------------
@@ -582,12 +568,13 @@ std::optional<Diagnostic> keywordArgument(const Reader& r) {
     example = info.name + " " + list + ";";
     fix = r.rewrite(c.statementStart, info.name + " " + list, "Pass the arguments in order");
   }
-  return make(codes::KeywordArgument, r.range(at - 1, at),
-              "RCL has no keyword arguments: '" + name + "=' names an argument of " + info.name,
-              fix ? "give the values in order, without names: '" + example + "'"
-                  : "give the values in order, without names: '" + info.signature() +
-                        (info.isQuery ? "'" : ";'"),
-              std::move(fix));
+  return syntaxError(codes::KeywordArgument, r.range(at - 1, at),
+                     "RCL has no keyword arguments: '" + name + "=' names an argument of " +
+                         info.name,
+                     fix ? "give the values in order, without names: '" + example + "'"
+                         : "give the values in order, without names: '" + info.signature() +
+                               (info.isQuery ? "'" : ";'"),
+                     std::move(fix));
 }
 
 // --- expressions ----------------------------------------------------------------------------
@@ -603,15 +590,16 @@ std::optional<Diagnostic> isOperator(const Reader& r) {
   const std::string written = negated ? "is not" : "is";
   const TextRange range = r.range(at, negated ? at + 1 : at);
   if (r.is(operand, "None")) {
-    return make(codes::ForeignStatement, r.range(at, operand),
-                "RCL has no '" + written + "' and no None",
-                "an RCL variable always holds a value once assigned; compare with a value "
-                "instead, e.g. 'if objs == []:' for an empty list");
+    return syntaxError(codes::ForeignStatement, r.range(at, operand),
+                       "RCL has no '" + written + "' and no None",
+                       "an RCL variable always holds a value once assigned; compare with a value "
+                       "instead, e.g. 'if objs == []:' for an empty list");
   }
   const std::string replacement = negated ? "!=" : "==";
-  Diagnostic d = make(codes::ForeignStatement, range,
-                      "RCL has no '" + written + "': compare values with '" + replacement + "'",
-                      "write '" + replacement + "' instead of '" + written + "'");
+  Diagnostic d =
+      syntaxError(codes::ForeignStatement, range,
+                  "RCL has no '" + written + "': compare values with '" + replacement + "'",
+                  "write '" + replacement + "' instead of '" + written + "'");
   if (auto fix = r.edit(c.statementStart, range, replacement, "Change to '" + replacement + "'")) {
     d.fixes.push_back(std::move(*fix));
   }
@@ -645,10 +633,10 @@ std::optional<Diagnostic> conditionalExpression(const Reader& r) {
   } else if (r.kind(start) == TokenKind::Command1) {
     valueStart = start + 1;
   }
-  Diagnostic d = make(codes::ForeignStatement, r.range(at, elseAt == kNone ? at : span.last),
-                      "RCL has no conditional expressions ('a if condition else b')",
-                      "write an 'if' statement with an 'else', each branch with its own "
-                      "statement");
+  Diagnostic d = syntaxError(codes::ForeignStatement, r.range(at, elseAt == kNone ? at : span.last),
+                             "RCL has no conditional expressions ('a if condition else b')",
+                             "write an 'if' statement with an 'else', each branch with its own "
+                             "statement");
   const bool ownLine =
       (start == 0 || r.kind(start - 1) == TokenKind::Newline ||
        r.kind(start - 1) == TokenKind::Indent || r.kind(start - 1) == TokenKind::Dedent) &&
@@ -707,10 +695,11 @@ std::optional<Diagnostic> comprehension(const Reader& r) {
     return std::nullopt;
   }
   const size_t close = r.closing(open);
-  return make(codes::ForeignStatement, r.range(open, close == kNone ? c.at : close),
-              "RCL has no list comprehensions",
-              "loop over the list with 'for item in list:' and act on each item in the loop's "
-              "block; a list is written whole, e.g. '[\"cup\", \"plate\"]'");
+  return syntaxError(
+      codes::ForeignStatement, r.range(open, close == kNone ? c.at : close),
+      "RCL has no list comprehensions",
+      "loop over the list with 'for item in list:' and act on each item in the loop's "
+      "block; a list is written whole, e.g. '[\"cup\", \"plate\"]'");
 }
 
 std::optional<Diagnostic> lambda(const Reader& r) {
@@ -718,9 +707,9 @@ std::optional<Diagnostic> lambda(const Reader& r) {
   if (at == 0 || !r.is(at - 1, "lambda")) {
     return std::nullopt;
   }
-  return make(codes::ForeignStatement, r.tok(at - 1).range,
-              "RCL has no functions: 'lambda' cannot define one",
-              "write the expression itself where its value is needed");
+  return syntaxError(codes::ForeignStatement, r.tok(at - 1).range,
+                     "RCL has no functions: 'lambda' cannot define one",
+                     "write the expression itself where its value is needed");
 }
 
 std::optional<Diagnostic> unitWord(const Reader& r) {
@@ -736,11 +725,11 @@ std::optional<Diagnostic> unitWord(const Reader& r) {
   const std::string written(r.text(at - 1, at));
   const std::string plain = formatNumber(numberValue(r.text(at - 1)) * unit->factor,
                                          NumberFormat::decimals(unit->radians ? 2 : 6));
-  Diagnostic d =
-      make(codes::UnexpectedToken, r.range(at - 1, at),
-           "RCL numbers have no units: '" + std::string(r.text(at)) + "' after " +
-               std::string(r.text(at - 1)),
-           "RCL numbers have no units: " + std::string(unit->what) + ", write '" + plain + "'");
+  Diagnostic d = syntaxError(codes::UnexpectedToken, r.range(at - 1, at),
+                             "RCL numbers have no units: '" + std::string(r.text(at)) + "' after " +
+                                 std::string(r.text(at - 1)),
+                             "RCL numbers have no units: " + std::string(unit->what) + ", write '" +
+                                 plain + "'");
   if (auto fix = r.edit(c.statementStart, r.range(at - 1, at), plain, "Write " + plain)) {
     d.fixes.push_back(std::move(*fix));
   }
@@ -768,9 +757,9 @@ std::optional<Diagnostic> trailingComma(const Reader& r) {
                             : next == TokenKind::RParen ? "before ')'"
                                                         : "at the end";
   Diagnostic d =
-      make(codes::UnexpectedToken, r.tok(comma).range,
-           "trailing ',' " + where + ": RCL lists and arguments end with their last item",
-           "remove the last ','");
+      syntaxError(codes::UnexpectedToken, r.tok(comma).range,
+                  "trailing ',' " + where + ": RCL lists and arguments end with their last item",
+                  "remove the last ','");
   if (auto fix = r.edit(c.statementStart, r.tok(comma).range, "", "Remove the ','")) {
     d.fixes.push_back(std::move(*fix));
   }
@@ -843,11 +832,11 @@ std::optional<Diagnostic> chainedComparison(const Reader& r) {
       leftBegin < previous ? std::string(r.text(leftBegin, previous - 1)) : std::string("a");
   const std::string right =
       rightEnd > at ? std::string(r.text(at + 1, rightEnd)) : std::string("b");
-  Diagnostic d = make(codes::UnexpectedToken, r.tok(at).range,
-                      "RCL compares two values at a time: a second '" + std::string(r.text(at)) +
-                          "' needs 'and'",
-                      "write '" + left + " " + std::string(r.text(previous)) + " " + middle +
-                          " and " + middle + " " + std::string(r.text(at)) + " " + right + "'");
+  Diagnostic d = syntaxError(
+      codes::UnexpectedToken, r.tok(at).range,
+      "RCL compares two values at a time: a second '" + std::string(r.text(at)) + "' needs 'and'",
+      "write '" + left + " " + std::string(r.text(previous)) + " " + middle + " and " + middle +
+          " " + std::string(r.text(at)) + " " + right + "'");
   if (auto fix = r.edit(c.statementStart, {r.tok(at).range.begin, r.tok(at).range.begin},
                         "and " + middle + " ", "Insert 'and " + middle + "'")) {
     d.fixes.push_back(std::move(*fix));
@@ -938,8 +927,8 @@ std::optional<Diagnostic> functionCall(const Reader& r) {
       hint = "to count, set 'i = 0;' before a 'while i < n:' loop and end its block with "
              "'i = i + 1;'";
     }
-    Diagnostic d = make(codes::UnknownFunction, calleeRange, "RCL has no function 'range'",
-                        "a 'for' loop goes over a list: " + hint);
+    Diagnostic d = syntaxError(codes::UnknownFunction, calleeRange, "RCL has no function 'range'",
+                               "a 'for' loop goes over a list: " + hint);
     if (constant) {
       if (auto fix = r.edit(start, r.range(callee, close), list, "Write " + list)) {
         d.fixes.push_back(std::move(*fix));
@@ -948,9 +937,10 @@ std::optional<Diagnostic> functionCall(const Reader& r) {
     return d;
   }
   if (name == "len") {
-    Diagnostic d = make(codes::UnknownFunction, calleeRange, "RCL has no function 'len'",
-                        "to test whether a list is empty compare it with []: 'if objs == []:'; to "
-                        "count items add 1 in a 'for' loop: 'n = n + 1;'");
+    Diagnostic d =
+        syntaxError(codes::UnknownFunction, calleeRange, "RCL has no function 'len'",
+                    "to test whether a list is empty compare it with []: 'if objs == []:'; to "
+                    "count items add 1 in a 'for' loop: 'n = n + 1;'");
     // len(x) == 0, len(x) > 0: the comparison with [] says the same.
     if (close != kNone && args.size() == 1 && args[0].first == args[0].second &&
         r.kind(args[0].first) == TokenKind::Identifier && r.kind(close + 2) == TokenKind::Number) {
@@ -976,9 +966,10 @@ std::optional<Diagnostic> functionCall(const Reader& r) {
     return d;
   }
   if (name == "exit" || name == "quit") {
-    Diagnostic d = make(codes::UnknownFunction, calleeRange, "RCL has no function '" + name + "'",
-                        "a program ends after its last statement: delete the call; to leave a "
-                        "loop early use 'break'");
+    Diagnostic d =
+        syntaxError(codes::UnknownFunction, calleeRange, "RCL has no function '" + name + "'",
+                    "a program ends after its last statement: delete the call; to leave a "
+                    "loop early use 'break'");
     if (wholeStatement && lastInProgram(r, span)) {
       if (auto fix = removeStatement(c.source, c.tokens, start, "Delete the line")) {
         d.fixes.push_back(std::move(*fix));
@@ -987,16 +978,17 @@ std::optional<Diagnostic> functionCall(const Reader& r) {
     return d;
   }
   if (name == "str" || name == "repr") {
-    return make(codes::UnknownFunction, calleeRange, "RCL has no function '" + name + "'",
-                "RCL cannot turn a value into text: say the parts one after another, e.g. "
-                "'say \"count:\"; say n;'");
+    return syntaxError(codes::UnknownFunction, calleeRange, "RCL has no function '" + name + "'",
+                       "RCL cannot turn a value into text: say the parts one after another, e.g. "
+                       "'say \"count:\"; say n;'");
   }
   if (name == "int" || name == "float" || name == "round" || name == "abs" || name == "min" ||
       name == "max" || name == "sum") {
-    Diagnostic d = make(codes::UnknownFunction, calleeRange, "RCL has no function '" + name + "'",
-                        name == "int" || name == "float" || name == "round"
-                            ? "RCL numbers need no conversion: use the number itself"
-                            : "compute it with 'if', e.g. 'if a < b: m = a;'");
+    Diagnostic d =
+        syntaxError(codes::UnknownFunction, calleeRange, "RCL has no function '" + name + "'",
+                    name == "int" || name == "float" || name == "round"
+                        ? "RCL numbers need no conversion: use the number itself"
+                        : "compute it with 'if', e.g. 'if a < b: m = a;'");
     if (name == "float" && args.size() == 1) {
       const std::string inner(r.text(args[0].first, args[0].second));
       if (auto fix = r.edit(start, r.range(callee, close), "(" + inner + ")", "Remove 'float'")) {
@@ -1006,9 +998,10 @@ std::optional<Diagnostic> functionCall(const Reader& r) {
     return d;
   }
   if (name == "input" || name == "raw_input") {
-    Diagnostic d = make(codes::UnknownFunction, calleeRange, "RCL has no function '" + name + "'",
-                        "ask the user with query_user: say the question, then read the answer, "
-                        "e.g. 'say \"Which one?\"; answer = query_user;'");
+    Diagnostic d =
+        syntaxError(codes::UnknownFunction, calleeRange, "RCL has no function '" + name + "'",
+                    "ask the user with query_user: say the question, then read the answer, "
+                    "e.g. 'say \"Which one?\"; answer = query_user;'");
     // answer = input("Which one?")
     if (close != kNone && close == span.last && start + 2 == callee &&
         r.kind(start) == TokenKind::Identifier && r.kind(start + 1) == TokenKind::Assign &&
@@ -1032,10 +1025,11 @@ std::optional<Diagnostic> functionCall(const Reader& r) {
     if (def.name != name || def.header > callee) {
       continue;
     }
-    Diagnostic d = make(codes::UnknownFunction, calleeRange,
-                        "RCL has no function '" + name + "': the 'def' above does not define one",
-                        "delete this call: without its 'def' line, the function's statements "
-                        "run where they are written");
+    Diagnostic d =
+        syntaxError(codes::UnknownFunction, calleeRange,
+                    "RCL has no function '" + name + "': the 'def' above does not define one",
+                    "delete this call: without its 'def' line, the function's statements "
+                    "run where they are written");
     // Only where nothing runs between the definition and the call, so the order stays.
     bool adjacent = def.blockEnd != 0 && !def.parameters && args.empty() && wholeStatement;
     for (size_t i = def.blockEnd; adjacent && i < start; ++i) {
@@ -1124,11 +1118,11 @@ std::optional<Diagnostic> pythonMainGuard(const SyntaxErrorContext& context) {
       r.kind(at + 4) != TokenKind::Colon) {
     return std::nullopt;
   }
-  Diagnostic d =
-      make(codes::ForeignBlock, r.range(at, at + 4),
-           "RCL programs are not Python modules: " + quoted(r.text(at, at + 4)) + " is not needed",
-           "remove the line and un-indent its block; the statements of an RCL "
-           "program run from the top, in order");
+  Diagnostic d = syntaxError(codes::ForeignBlock, r.range(at, at + 4),
+                             "RCL programs are not Python modules: " + quoted(r.text(at, at + 4)) +
+                                 " is not needed",
+                             "remove the line and un-indent its block; the statements of an RCL "
+                             "program run from the top, in order");
   const std::optional<BlockSpan> block = blockAfterHeader(context.source, context.tokens, at);
   if (!block) {
     return d;
@@ -1219,12 +1213,13 @@ std::optional<TakenAsCommand> takeAsCommand(const SyntaxErrorContext& context) {
     fix->newText = guess->name;
   }
   return TakenAsCommand{
-      make(codes::UnknownCommand, r.tok(at).range,
-           "unknown command '" + name + "'; did you mean '" + guess->name + "'?",
-           fix ? "write '" + statement + ";'"
-               : "write it as '" +
-                     (guess->example.empty() ? guess->signature() + ";" : guess->example) + "'",
-           std::move(fix)),
+      syntaxError(codes::UnknownCommand, r.tok(at).range,
+                  "unknown command '" + name + "'; did you mean '" + guess->name + "'?",
+                  fix ? "write '" + statement + ";'"
+                      : "write it as '" +
+                            (guess->example.empty() ? guess->signature() + ";" : guess->example) +
+                            "'",
+                  std::move(fix)),
       *index};
 }
 

@@ -34,10 +34,6 @@ constexpr uint16_t kTerminalEnd = kTokenKindCount;
 constexpr uint16_t kEndMarkerBase = kTokenKindCount + ll1::kNonterminalCount;
 constexpr uint16_t kStatementList = ll1::NT_stmts;
 
-constexpr uint64_t bit(TokenKind kind) {
-  return 1ULL << static_cast<int>(kind);
-}
-
 /// Actions that build nothing when their alternative matched a single operand.
 constexpr bool passesOperandUp(int production) {
   const BuildAction action = ll1::kProductions[production].action;
@@ -692,18 +688,18 @@ void Parser::recover() {
   const uint64_t expected = expectedSet();
   const bool lineEnds = tok.kind == TokenKind::Newline || tok.kind == TokenKind::EndOfFile ||
                         tok.kind == TokenKind::Dedent;
-  if ((expected & bit(TokenKind::Semicolon)) &&
+  if ((expected & tokenBit(TokenKind::Semicolon)) &&
       (lineEnds || (startsStatement(tokens_, pos_) && pos_ > statementStart_))) {
     report(missingSemicolon(context()));
     pending_.push_back(TokenKind::Semicolon);
     return;
   }
-  if ((expected & bit(TokenKind::Colon)) && tok.kind == TokenKind::Newline) {
+  if ((expected & tokenBit(TokenKind::Colon)) && tok.kind == TokenKind::Newline) {
     report(missingColon(context()));
     pending_.push_back(TokenKind::Colon);
     return;
   }
-  if (expected == bit(TokenKind::Indent)) {
+  if (expected == tokenBit(TokenKind::Indent)) {
     report(emptyBlock(context(), lastHeader_));
     pending_.push_back(TokenKind::Dedent);
     pending_.push_back(TokenKind::Indent);

@@ -11,20 +11,16 @@ namespace rcl {
 
 namespace {
 
-constexpr uint64_t bit(TokenKind kind) {
-  return 1ULL << static_cast<int>(kind);
-}
-
 constexpr uint64_t kOperators =
-    bit(TokenKind::Plus) | bit(TokenKind::Minus) | bit(TokenKind::Star) | bit(TokenKind::Slash) |
-    bit(TokenKind::Percent) | bit(TokenKind::EqualEqual) | bit(TokenKind::NotEqual) |
-    bit(TokenKind::Less) | bit(TokenKind::LessEqual) | bit(TokenKind::Greater) |
-    bit(TokenKind::GreaterEqual) | bit(TokenKind::And) | bit(TokenKind::Or) | bit(TokenKind::In) |
-    bit(TokenKind::LBracket);
+    tokenBit(TokenKind::Plus) | tokenBit(TokenKind::Minus) | tokenBit(TokenKind::Star) |
+    tokenBit(TokenKind::Slash) | tokenBit(TokenKind::Percent) | tokenBit(TokenKind::EqualEqual) |
+    tokenBit(TokenKind::NotEqual) | tokenBit(TokenKind::Less) | tokenBit(TokenKind::LessEqual) |
+    tokenBit(TokenKind::Greater) | tokenBit(TokenKind::GreaterEqual) | tokenBit(TokenKind::And) |
+    tokenBit(TokenKind::Or) | tokenBit(TokenKind::In) | tokenBit(TokenKind::LBracket);
 constexpr uint64_t kValueStarts =
-    bit(TokenKind::Number) | bit(TokenKind::String) | bit(TokenKind::Identifier) |
-    bit(TokenKind::True) | bit(TokenKind::False) | bit(TokenKind::LParen) |
-    bit(TokenKind::LBracket) | bit(TokenKind::Query0) | bit(TokenKind::Query1);
+    tokenBit(TokenKind::Number) | tokenBit(TokenKind::String) | tokenBit(TokenKind::Identifier) |
+    tokenBit(TokenKind::True) | tokenBit(TokenKind::False) | tokenBit(TokenKind::LParen) |
+    tokenBit(TokenKind::LBracket) | tokenBit(TokenKind::Query0) | tokenBit(TokenKind::Query1);
 
 bool isKeyword(TokenKind kind) {
   return (kind >= TokenKind::If && kind <= TokenKind::Pass) || isCommandKind(kind);
@@ -64,19 +60,19 @@ struct Describer {
   /// "';'", "an operator or ';'", "a value".
   std::string expected(uint64_t mask) const {
     std::vector<std::string> parts;
-    constexpr uint64_t statement = bit(TokenKind::Identifier) | bit(TokenKind::If) |
-                                   bit(TokenKind::While) | bit(TokenKind::For) |
-                                   bit(TokenKind::Command0);
+    constexpr uint64_t statement = tokenBit(TokenKind::Identifier) | tokenBit(TokenKind::If) |
+                                   tokenBit(TokenKind::While) | tokenBit(TokenKind::For) |
+                                   tokenBit(TokenKind::Command0);
     if ((mask & statement) == statement) {
       return "a statement (a command, an assignment, 'if', 'while' or 'for')";
     }
-    if (mask == bit(TokenKind::Identifier)) {
+    if (mask == tokenBit(TokenKind::Identifier)) {
       return "a variable name";
     }
     if ((mask & kValueStarts) == kValueStarts) {
       parts.emplace_back("a value");
       mask &= ~kValueStarts;
-      mask &= ~(bit(TokenKind::Minus) | bit(TokenKind::Plus) | bit(TokenKind::Not));
+      mask &= ~(tokenBit(TokenKind::Minus) | tokenBit(TokenKind::Plus) | tokenBit(TokenKind::Not));
     }
     if ((mask & kOperators) != 0 && __builtin_popcountll(mask & kOperators) > 3) {
       parts.emplace_back("an operator");
@@ -100,11 +96,6 @@ struct Describer {
     return out;
   }
 };
-
-Diagnostic make(std::string_view code, TextRange range, std::string message, std::string hint) {
-  return makeDiagnostic(Phase::Syntactic, Severity::Error, code, range, std::move(message),
-                        std::move(hint));
-}
 
 /// Where a complaint about token i goes: the token itself, or for an end of line or file the
 /// point just after the previous token (so it is not on the next line).
@@ -186,9 +177,9 @@ std::optional<Diagnostic> argumentCount(const SyntaxErrorContext& c) {
   size_t got = 0;
   if (call) {
     if (*command + 1 >= c.tokens.size() || c.tokens[*command + 1].kind != TokenKind::LParen) {
-      Diagnostic d =
-          make(codes::ArgumentCount, t.range, info.name + " needs its argument in parentheses",
-               "write it as '" + (info.example.empty() ? info.signature() : info.example) + "'");
+      Diagnostic d = syntaxError(
+          codes::ArgumentCount, t.range, info.name + " needs its argument in parentheses",
+          "write it as '" + (info.example.empty() ? info.signature() : info.example) + "'");
       // get_position "cup": one value after the name goes into the parentheses.
       const Token& arg = c.tokens[*command + 1];
       if (arg.kind == TokenKind::String || arg.kind == TokenKind::Identifier ||
@@ -256,7 +247,7 @@ std::optional<Diagnostic> argumentCount(const SyntaxErrorContext& c) {
       hint += "; to pass a tuple write it in parentheses";
     }
   }
-  Diagnostic d = make(codes::ArgumentCount, range, message, hint);
+  Diagnostic d = syntaxError(codes::ArgumentCount, range, message, hint);
   if (!split.empty()) {
     if (auto fix = editStatement(c.source, c.tokens, c.commands, c.statementStart, range, split,
                                  "Give each part its own '" + info.name + "'")) {
@@ -308,8 +299,8 @@ bool startsStatement(const std::vector<Token>& tokens, size_t index) {
 Diagnostic missingSemicolon(const SyntaxErrorContext& c) {
   const uint32_t end = c.at > 0 ? c.tokens[c.at - 1].range.end : 0;
   Diagnostic d =
-      make(codes::MissingSemicolon, {end, end}, "missing ';' at the end of the statement",
-           "every command and assignment ends with ';', e.g. 'x = 10;'");
+      syntaxError(codes::MissingSemicolon, {end, end}, "missing ';' at the end of the statement",
+                  "every command and assignment ends with ';', e.g. 'x = 10;'");
   d.fixes.push_back({"Insert ';'", {end, end}, ";"});
   return d;
 }
@@ -318,12 +309,12 @@ Diagnostic missingColon(const SyntaxErrorContext& c) {
   const uint32_t end = c.at > 0 ? c.tokens[c.at - 1].range.end : 0;
   const std::string keyword(c.source.slice(c.tokens[c.statementStart].range));
   const bool isElse = c.tokens[c.statementStart].kind == TokenKind::Else;
-  Diagnostic d = make(codes::MissingColon, {end, end},
-                      isElse ? "missing ':' after 'else'"
-                             : "missing ':' after the condition of '" + keyword + "'",
-                      isElse ? "write 'else:' and indent the block below it"
-                             : "end the '" + keyword + "' line with ':', e.g. '" + keyword +
-                                   " x > 0:', and indent the block below it");
+  Diagnostic d = syntaxError(codes::MissingColon, {end, end},
+                             isElse ? "missing ':' after 'else'"
+                                    : "missing ':' after the condition of '" + keyword + "'",
+                             isElse ? "write 'else:' and indent the block below it"
+                                    : "end the '" + keyword + "' line with ':', e.g. '" + keyword +
+                                          " x > 0:', and indent the block below it");
   d.fixes.push_back({"Insert ':'", {end, end}, ":"});
   return d;
 }
@@ -335,10 +326,11 @@ Diagnostic emptyBlock(const SyntaxErrorContext& c, size_t header) {
   for (size_t i = header; i < c.at && c.tokens[i].kind != TokenKind::Newline; ++i) {
     last = i;
   }
-  Diagnostic d = make(codes::EmptyBlock, {h.range.begin, c.tokens[last].range.end},
-                      "'" + keyword + "' has no body: the line after it is not indented",
-                      "indent the statements that belong to this '" + keyword +
-                          "' by 4 spaces, or write 'pass;' on an indented line for an empty body");
+  Diagnostic d =
+      syntaxError(codes::EmptyBlock, {h.range.begin, c.tokens[last].range.end},
+                  "'" + keyword + "' has no body: the line after it is not indented",
+                  "indent the statements that belong to this '" + keyword +
+                      "' by 4 spaces, or write 'pass;' on an indented line for an empty body");
   // The fix: indent the next line when it is one simple statement at the header's level (most
   // likely the body, unindented); otherwise give the block a 'pass;'.
   const uint32_t headerLine = c.source.lineStart(c.source.lineOf(h.range.begin));
@@ -384,10 +376,11 @@ Diagnostic assignToKeyword(const SyntaxErrorContext& c, size_t start) {
     }
     renamed = name + "_value" + std::to_string(n);
   }
-  Diagnostic d = make(codes::AssignToKeyword, {keyword.range.begin, c.tokens[start + 1].range.end},
-                      "cannot assign to '" + name + "': it is " +
-                          (isCommandKind(keyword.kind) ? "the name of a command" : "a keyword"),
-                      "use another variable name, e.g. '" + renamed + "'");
+  Diagnostic d =
+      syntaxError(codes::AssignToKeyword, {keyword.range.begin, c.tokens[start + 1].range.end},
+                  "cannot assign to '" + name + "': it is " +
+                      (isCommandKind(keyword.kind) ? "the name of a command" : "a keyword"),
+                  "use another variable name, e.g. '" + renamed + "'");
   if (auto fix = editStatement(c.source, c.tokens, c.commands, start, keyword.range, renamed,
                                "Rename to '" + renamed + "'")) {
     d.fixes.push_back(std::move(*fix));
@@ -418,9 +411,9 @@ Diagnostic describeSyntaxError(const SyntaxErrorContext& c) {
       expects(c.expected, TokenKind::Assign)) {
     const std::string name(say.text(start));
     if (tok.kind == TokenKind::EqualEqual) {
-      Diagnostic d =
-          make(codes::UnexpectedToken, tok.range, "'==' compares values; to assign a value use '='",
-               "write '" + name + " = ...;'");
+      Diagnostic d = syntaxError(codes::UnexpectedToken, tok.range,
+                                 "'==' compares values; to assign a value use '='",
+                                 "write '" + name + " = ...;'");
       d.fixes.push_back({"Change to '='", tok.range, "="});
       return d;
     }
@@ -453,21 +446,21 @@ Diagnostic describeSyntaxError(const SyntaxErrorContext& c) {
       } else {
         fixed += ";";
       }
-      Diagnostic d =
-          make(call && guess->isQuery ? codes::UnknownFunction : codes::UnknownCommand, first.range,
-               (call && guess->isQuery ? "unknown function '" : "unknown command '") + name +
-                   "'; did you mean '" + guess->name + "'?",
-               "write '" + fixed + "'");
+      Diagnostic d = syntaxError(
+          call && guess->isQuery ? codes::UnknownFunction : codes::UnknownCommand, first.range,
+          (call && guess->isQuery ? "unknown function '" : "unknown command '") + name +
+              "'; did you mean '" + guess->name + "'?",
+          "write '" + fixed + "'");
       d.fixes.push_back({"Change to '" + guess->name + "'", first.range, guess->name});
       return d;
     }
     if (call) {
-      return make(codes::UnknownFunction, first.range, "RCL has no function '" + name + "'",
-                  "use one of the commands (" + commandList(c.commands, false) +
-                      ") or perception calls (" + commandList(c.commands, true) + ")");
+      return syntaxError(codes::UnknownFunction, first.range, "RCL has no function '" + name + "'",
+                         "use one of the commands (" + commandList(c.commands, false) +
+                             ") or perception calls (" + commandList(c.commands, true) + ")");
     }
-    return make(codes::UnknownCommand, first.range, "unknown command '" + name + "'",
-                "the commands are " + commandList(c.commands, false));
+    return syntaxError(codes::UnknownCommand, first.range, "unknown command '" + name + "'",
+                       "the commands are " + commandList(c.commands, false));
   }
 
   // len(x), abs(y): calls of functions RCL lacks, inside an expression.
@@ -476,16 +469,16 @@ Diagnostic describeSyntaxError(const SyntaxErrorContext& c) {
     const Token& callee = c.tokens[c.at - 1];
     const std::string name(say.text(c.at - 1));
     if (const CommandInfo* guess = c.commands.suggest(name, /*queriesOnly=*/true)) {
-      Diagnostic d = make(codes::UnknownFunction, callee.range,
-                          "unknown function '" + name + "'; did you mean '" + guess->name + "'?",
-                          "write it as '" +
-                              (guess->example.empty() ? guess->signature() : guess->example) + "'");
+      Diagnostic d = syntaxError(
+          codes::UnknownFunction, callee.range,
+          "unknown function '" + name + "'; did you mean '" + guess->name + "'?",
+          "write it as '" + (guess->example.empty() ? guess->signature() : guess->example) + "'");
       d.fixes.push_back({"Change to '" + guess->name + "'", callee.range, guess->name});
       return d;
     }
-    return make(codes::UnknownFunction, callee.range, "RCL has no function '" + name + "'",
-                "RCL has no user functions; the values the robot can give are " +
-                    commandList(c.commands, true));
+    return syntaxError(codes::UnknownFunction, callee.range, "RCL has no function '" + name + "'",
+                       "RCL has no user functions; the values the robot can give are " +
+                           commandList(c.commands, true));
   }
 
   if (auto d = argumentCount(c)) {
@@ -494,25 +487,26 @@ Diagnostic describeSyntaxError(const SyntaxErrorContext& c) {
 
   if ((tok.kind == TokenKind::Else || tok.kind == TokenKind::Elif) && c.at == start) {
     const std::string keyword(say.text(c.at));
-    return make(codes::ElseWithoutIf, tok.range, "'" + keyword + "' without a matching 'if'",
-                "'" + keyword + "' must follow the block of an 'if' and line up with that 'if'");
+    return syntaxError(codes::ElseWithoutIf, tok.range, "'" + keyword + "' without a matching 'if'",
+                       "'" + keyword +
+                           "' must follow the block of an 'if' and line up with that 'if'");
   }
 
   if (isCommandKind(tok.kind) && c.at == start && !expects(c.expected, tok.kind)) {
     // A perception call used as a statement: get_objects;
     const std::string name(say.text(c.at));
-    return make(codes::UnexpectedToken, tok.range,
-                "'" + name + "' gives a value but does nothing with it",
-                "store it in a variable, e.g. 'result = " + name + ";'");
+    return syntaxError(codes::UnexpectedToken, tok.range,
+                       "'" + name + "' gives a value but does nothing with it",
+                       "store it in a variable, e.g. 'result = " + name + ";'");
   }
 
-  const bool valueExpected =
-      (c.expected & kValueStarts) == kValueStarts && (c.expected & bit(TokenKind::Semicolon)) == 0;
+  const bool valueExpected = (c.expected & kValueStarts) == kValueStarts &&
+                             (c.expected & tokenBit(TokenKind::Semicolon)) == 0;
   if (valueExpected) {
     std::string after = c.at > 0 ? " after " + say.token(c.at - 1) : "";
-    return make(codes::ExpectedExpression, anchor(c, c.at),
-                "expected a value" + after + ", found " + say.token(c.at),
-                "write a number, a string, a variable or an expression here");
+    return syntaxError(codes::ExpectedExpression, anchor(c, c.at),
+                       "expected a value" + after + ", found " + say.token(c.at),
+                       "write a number, a string, a variable or an expression here");
   }
 
   std::string message = "unexpected " + say.token(c.at);
@@ -531,7 +525,7 @@ Diagnostic describeSyntaxError(const SyntaxErrorContext& c) {
   } else if (tok.kind == TokenKind::Colon) {
     hint = "':' only ends the line of an 'if', 'elif', 'else', 'while' or 'for'";
   }
-  Diagnostic d = make(codes::UnexpectedToken, anchor(c, c.at), message, hint);
+  Diagnostic d = syntaxError(codes::UnexpectedToken, anchor(c, c.at), message, hint);
   if (tok.kind == TokenKind::Assign && expects(c.expected, TokenKind::EqualEqual)) {
     d.fixes.push_back({"Change to '=='", tok.range, "=="});
   }

@@ -11,9 +11,31 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace rcl {
+
+/// A syntactic error: the one way the parser's messages (this file and foreign_constructs.cpp)
+/// become diagnostics.
+inline Diagnostic syntaxError(std::string_view code, TextRange range, std::string message,
+                              std::string hint) {
+  return makeDiagnostic(Phase::Syntactic, Severity::Error, code, range, std::move(message),
+                        std::move(hint));
+}
+
+/// The same, offering `fix` when there is one. By reference, so that a hint worded from `fix`
+/// in the same call still sees it: the fix is moved only once every argument is evaluated.
+inline Diagnostic syntaxError(std::string_view code, TextRange range, std::string message,
+                              std::string hint, std::optional<FixIt>&& fix) {
+  Diagnostic d = syntaxError(code, range, std::move(message), std::move(hint));
+  if (fix) {
+    d.fixes.push_back(std::move(*fix));
+  }
+  return d;
+}
 
 /// Python functions the program defines (`def main():`), found when a message needs them: a
 /// call `main()` is then explained as the call of the function RCL does not have.

@@ -13,11 +13,6 @@ bool opensBlock(TokenKind kind) {
          kind == TokenKind::While || kind == TokenKind::For;
 }
 
-bool isLayout(TokenKind kind) {
-  return kind == TokenKind::Newline || kind == TokenKind::Indent || kind == TokenKind::Dedent ||
-         kind == TokenKind::EndOfFile;
-}
-
 void addBlocks(const Compilation& compilation, std::vector<FoldingRange>& out) {
   const SourceText& source = compilation.source();
   struct Open {

@@ -14,11 +14,6 @@ namespace {
 constexpr int kSymbolKindNamespace = 3;
 constexpr int kSymbolKindVariable = 13;
 
-bool isLayout(TokenKind kind) {
-  return kind == TokenKind::Newline || kind == TokenKind::Indent || kind == TokenKind::Dedent ||
-         kind == TokenKind::EndOfFile;
-}
-
 /// "number", "list of strings": the type without its article.
 std::string typeName(const Type& type) {
   std::string text = type.describe();

@@ -3,6 +3,7 @@
 #include "motion/cell_class.h"
 #include "motion/footprint_geometry.h"
 #include "motion/grid_frame.h"
+#include "motion/grid_motion.h"
 #include "motion/sweep.h"
 #include "motion/swept_footprint.h"
 
@@ -19,6 +20,8 @@ namespace {
 
 using Vec = Eigen::Vector2d;
 using motion::Box;
+using motion::gridRotation;
+using motion::gridTranslation;
 using motion::Motion;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
@@ -365,17 +368,6 @@ std::optional<ClearanceMargin> answer(const OccupancyGrid& map, const Nearest& b
   }
   const Pose2D at = motion::toMapFrame(map, {best.obstacle.x(), best.obstacle.y(), 0});
   return ClearanceMargin{best.distance, {at.x, at.y}};
-}
-
-Motion gridTranslation(const OccupancyGrid& map, Pose2D start, double dx, double dy) {
-  const Pose2D from = motion::toGridFrame(map, start);
-  const Pose2D to = motion::toGridFrame(map, {start.x + dx, start.y + dy, start.yaw});
-  return Motion::translation(from, to.x - from.x, to.y - from.y);
-}
-
-Motion gridRotation(const OccupancyGrid& map, Pose2D start, double signedAngle) {
-  const double turn = std::min(std::abs(signedAngle), 2 * std::numbers::pi);
-  return Motion::rotation(motion::toGridFrame(map, start), signedAngle < 0 ? -turn : turn);
 }
 
 } // namespace

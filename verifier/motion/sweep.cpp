@@ -3,6 +3,7 @@
 #include "motion/cell_class.h"
 #include "motion/footprint_geometry.h"
 #include "motion/grid_frame.h"
+#include "motion/grid_motion.h"
 #include "motion/swept_footprint.h"
 #include "support/enum_names.h"
 
@@ -155,13 +156,6 @@ SweepResult sweep(const OccupancyGrid& map, const Footprint& footprint,
   return result;
 }
 
-// A map-frame translation as a grid-frame motion.
-motion::Motion gridTranslation(const OccupancyGrid& map, Pose2D start, double dx, double dy) {
-  const Pose2D from = motion::toGridFrame(map, start);
-  const Pose2D to = motion::toGridFrame(map, {start.x + dx, start.y + dy, start.yaw});
-  return motion::Motion::translation(from, to.x - from.x, to.y - from.y);
-}
-
 } // namespace
 
 SweepResult sweepStraight(const OccupancyGrid& map, const Footprint& footprint, Pose2D start,
@@ -170,7 +164,7 @@ SweepResult sweepStraight(const OccupancyGrid& map, const Footprint& footprint, 
   const double dx = std::cos(start.yaw) * signedDistance;
   const double dy = std::sin(start.yaw) * signedDistance;
   return sweep(
-      map, footprint, gridTranslation(map, start, dx, dy),
+      map, footprint, motion::gridTranslation(map, start, dx, dy),
       [&](double t) {
         return Pose2D{start.x + t * dx, start.y + t * dy, start.yaw};
       },
@@ -184,7 +178,7 @@ SweepResult sweepSegment(const OccupancyGrid& map, const Footprint& footprint, P
   const double dy = to.y - start.y;
   const double length = std::hypot(dx, dy);
   return sweep(
-      map, footprint, gridTranslation(map, start, dx, dy),
+      map, footprint, motion::gridTranslation(map, start, dx, dy),
       [&](double t) {
         return Pose2D{start.x + t * dx, start.y + t * dy, start.yaw};
       },
@@ -197,8 +191,7 @@ SweepResult sweepRotation(const OccupancyGrid& map, const Footprint& footprint, 
   // Beyond a full turn no new pose is met: test at most one turn, report the whole amount.
   const double turn = std::min(std::abs(signedAngle), 2 * std::numbers::pi);
   const double sign = signedAngle < 0 ? -1.0 : 1.0;
-  const motion::Motion motion =
-      motion::Motion::rotation(motion::toGridFrame(map, start), sign * turn);
+  const motion::Motion motion = motion::gridRotation(map, start, signedAngle);
   SweepResult result = sweep(
       map, footprint, motion,
       [&](double t) {
