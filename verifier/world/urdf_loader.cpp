@@ -522,6 +522,24 @@ std::string jointTreeProblem(const std::string& xml) {
   return {};
 }
 
+/// The offset of the first '%' outside `<!-- ... -->`, or npos.
+size_t percentOutsideComments(std::string_view xml) {
+  size_t from = 0;
+  while (true) {
+    const size_t percent = xml.find('%', from);
+    const size_t comment = xml.find("<!--", from);
+    if (percent == std::string_view::npos || comment == std::string_view::npos ||
+        percent < comment) {
+      return percent;
+    }
+    const size_t end = xml.find("-->", comment + 4);
+    if (end == std::string_view::npos) {
+      return percent; // an unclosed comment: TinyXML fails on it anyway
+    }
+    from = end + 3;
+  }
+}
+
 } // namespace
 
 RobotModel parseRobotModel(std::string_view urdfXml, const RobotSpec& spec) {
@@ -533,8 +551,9 @@ RobotModel parseRobotModel(std::string_view urdfXml, const RobotSpec& spec) {
   }
   const std::string xml(urdfXml);
   // urdfdom passes some text of the file to console_bridge as a printf format: a '%' there makes
-  // it read arguments that do not exist (the URDF fuzzer crashed it so). Refused before parsing.
-  if (const size_t percent = xml.find('%'); percent != std::string::npos) {
+  // it read arguments that do not exist (the URDF fuzzer crashed it so). Refused before parsing;
+  // a comment never reaches urdfdom (TinyXML drops it), so a '%' inside one is harmless.
+  if (const size_t percent = percentOutsideComments(xml); percent != std::string::npos) {
     const auto line = 1 + std::count(xml.begin(), xml.begin() + static_cast<long>(percent), '\n');
     throw LoadError(file, "",
                     "not a valid URDF: '%' on line " + std::to_string(line) +

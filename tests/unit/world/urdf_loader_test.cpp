@@ -271,6 +271,23 @@ TEST(UrdfErrors, CyclicUrdf) {
             "and 'extra')");
 }
 
+TEST(UrdfErrors, PercentIsRefusedBeforeUrdfdomFormatsIt) {
+  // urdfdom hands text of the file to console_bridge as a printf format: "%n" in a name it
+  // reports crashed it (the URDF fuzzer). The loader refuses it first, naming the line.
+  const std::string xml = R"(<robot name="bad">
+<link name="a"/>
+<joint name="j%n%s" type="fixed"><parent link="a"/><child link="missing%s"/></joint>
+</robot>)";
+  const LoadError error = parseError(xml);
+  EXPECT_EQ(error.file(), "robot.urdf");
+  EXPECT_EQ(error.problem(), "not a valid URDF: '%' on line 3 (urdfdom cannot report errors "
+                             "about text holding '%'); remove it");
+  // In a comment, which never reaches urdfdom, a '%' is harmless.
+  const std::string commented =
+      replaced(fixtureText("robot.urdf"), "<robot", "<!-- 100% of the arm's reach -->\n<robot");
+  EXPECT_EQ(parse(commented).name, parse(fixtureText("robot.urdf")).name);
+}
+
 TEST(UrdfErrors, EntityBombIsHarmless) {
   // Billion laughs: TinyXML 1 does not expand user-defined entities, so this must finish at once
   // with a bounded result (an error or a model whose names hold the literal references).
