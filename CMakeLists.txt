@@ -43,6 +43,15 @@ if(RCL_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# The scripts build with CMAKE_UNITY_BUILD (.ci/build.sh, the presets): CMake compiles a
+# target's sources in batches, each batch one unit that #includes them, so the dependencies'
+# headers are read once per batch (docs/hardening.md, "Cost"). Every source must then compile
+# beside the others of its target: no two may define the same name in an anonymous namespace.
+# GCC takes a class defined in such an included .cpp for a header's and warns that a member of
+# an anonymous-namespace type has internal linkage (-Wsubobject-linkage, meant for headers).
+if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-subobject-linkage)
+endif()
 
 set(RCL_VERSION_STRING ${PROJECT_VERSION})
 set(RCL_GENERATED_DIR ${CMAKE_BINARY_DIR}/generated)

@@ -1,6 +1,7 @@
 // The canonical layout, rule by rule (docs/formatting.md): each case is a messy input and the
 // one text the formatter must make of it. invariants_test.cpp checks meaning and idempotence.
 #include "format/formatter.h"
+#include "format_text.h"
 #include "pipeline/compilation.h"
 
 #include <gtest/gtest.h>
@@ -8,10 +9,7 @@
 namespace rcl {
 namespace {
 
-std::optional<std::string> format(const std::string& text) {
-  const Compilation compilation(SourceText("t.rcl", text));
-  return formatSource(compilation);
-}
+using test::format;
 
 /// Formats `text`, which must format, and checks the result is a fixed point.
 std::string formatted(const std::string& text) {

@@ -7,8 +7,9 @@
 //   (extra spaces, trailing whitespace, CRLF, more blank lines, other indentation) formats to
 //   the same text.
 #include "codegen/python_emitter.h"
-#include "lexer/comments.h"
 #include "format/formatter.h"
+#include "format_text.h"
+#include "lexer/comments.h"
 #include "pipeline/compilation.h"
 #include "programs/program_generator.h"
 
@@ -195,10 +196,7 @@ std::string reindent(const std::string& canonical, const std::string& unit) {
   return out;
 }
 
-std::optional<std::string> format(const std::string& text) {
-  const Compilation c(SourceText("t.rcl", text));
-  return formatSource(c);
-}
+using test::format;
 
 void PrintTo(const Program& program, std::ostream* os) {
   *os << program.name;

@@ -5,6 +5,7 @@
 # rows of the benchmark table (tests/bench/hostile) time the very cases these tests assert.
 add_library(rcl_hostile_support STATIC isolated.cpp allocation_count.cpp hostile_texts.cpp)
 target_include_directories(rcl_hostile_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rcl_hostile_support PUBLIC rcl_compiler) # codesOf reads a Compilation
 
 add_executable(rcl-hostile-tests compiler_hostile_test.cpp fuzz_regressions_test.cpp
                                  world_hostile_test.cpp)

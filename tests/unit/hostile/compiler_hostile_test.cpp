@@ -28,16 +28,6 @@
 namespace rcl::hostile {
 namespace {
 
-constexpr size_t kMiB = size_t{1} << 20;
-
-std::string codesOf(const Compilation& c) {
-  std::string codes;
-  for (const Diagnostic& d : c.diagnostics()) {
-    codes += (codes.empty() ? "" : " ") + d.code;
-  }
-  return codes;
-}
-
 /// Runs CPython on a module: "python: ok" when it compiles, with `run` (a robot that prints
 /// every call) executed when `execute` is set.
 std::string pythonVerdict(const std::string& module, bool execute) {

@@ -1,30 +1,26 @@
 // Inputs the fuzzers (tests/fuzz) found, each with the fix it led to. Their bytes are also in
 // the compiler corpus (tests/fuzz/corpus/compile/regression_*), so the fuzzers start from them.
 #include "cfg/cfg.h"
+#include "hostile_texts.h"
 #include "parser/parser.h"
 #include "pipeline/compilation.h"
 
 #include <gtest/gtest.h>
-
 #include <string>
 
 namespace rcl::hostile {
 namespace {
 
-std::string codesOf(const Compilation& c) {
-  std::string codes;
-  for (const Diagnostic& d : c.diagnostics()) {
-    codes += (codes.empty() ? "" : " ") + d.code;
-  }
-  return codes;
-}
-
 // rcl-fuzz-compile: when the first statement was unparseable and a ';' ended it on the same
 // line, panic mode popped the grammar's start symbol: the parse ended there with no tree and
 // the rest of the file unread, so the semantic errors below it were never reported.
 TEST(FuzzRegressions, BadFirstStatementKeepsTheTreeAndTheRestOfTheFile) {
-  for (const std::string first : {"2;", "2;;", "(forward) 1 turnleft 90;", ";;;",
-                                  }) {
+  for (const std::string first : {
+           "2;",
+           "2;;",
+           "(forward) 1 turnleft 90;",
+           ";;;",
+       }) {
     SCOPED_TRACE(first);
     const Compilation c(SourceText("f.rcl", first + "\nforward \"a\";\nx = y;\n"));
     ASSERT_NE(c.program(), nullptr);

@@ -1,8 +1,18 @@
 #include "hostile_texts.h"
 
+#include "pipeline/compilation.h"
+
 #include <cstdio>
 
 namespace rcl::hostile {
+
+std::string codesOf(const Compilation& c) {
+  std::string codes;
+  for (const Diagnostic& d : c.diagnostics()) {
+    codes += (codes.empty() ? "" : " ") + d.code;
+  }
+  return codes;
+}
 
 std::string additionsLine(size_t additions) {
   std::string line = "x = 1";

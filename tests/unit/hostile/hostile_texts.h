@@ -6,7 +6,16 @@
 #include <cstddef>
 #include <string>
 
+namespace rcl {
+class Compilation;
+}
+
 namespace rcl::hostile {
+
+inline constexpr size_t kMiB = size_t{1} << 20;
+
+/// The codes of every diagnostic, space-separated, in order.
+std::string codesOf(const Compilation& c);
 
 /// `x = 1 + 1 + …;` with `additions` additions on one line, then `say x;`.
 std::string additionsLine(size_t additions);

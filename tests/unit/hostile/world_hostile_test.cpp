@@ -3,6 +3,7 @@
 // from its header or its size allocates next to nothing, whatever it claims. No test states a
 // time (tests/bench/hostile has the rows). tests/unit/world checks the messages of many more
 // malformed files; these are the ones issue 8 names, with the memory they may cost.
+#include "hostile_texts.h"
 #include "isolated.h"
 #include "world/load_error.h"
 #include "world/map_loader.h"
@@ -44,8 +45,6 @@ std::string loadUrdf(const std::string& path) {
     return "LoadError: " + e.problem().substr(0, 120);
   }
 }
-
-constexpr uint64_t kMiB = uint64_t{1} << 20;
 
 /// The process stayed alive, under `maxMiB` of peak RSS, and allocated at most `maxBytes` in
 /// all while loading.

@@ -6,10 +6,6 @@
 namespace rcl::lsp::metamodel {
 namespace {
 
-const MetaModel& lsp() {
-  return MetaModel::lsp317();
-}
-
 Json diagnostic(int severity) {
   return {{"range",
            {{"start", {{"line", 0}, {"character", 4}}}, {"end", {{"line", 0}, {"character", 9}}}}},
@@ -36,20 +32,21 @@ Json initializeResult() {
 }
 
 TEST(MetaModel, LoadsTheLsp317Model) {
-  EXPECT_EQ(lsp().version(), "3.17.0");
-  EXPECT_TRUE(lsp().hasRequest("initialize"));
-  EXPECT_TRUE(lsp().hasNotification("textDocument/publishDiagnostics"));
-  EXPECT_TRUE(lsp().hasType("InitializeResult"));
-  EXPECT_TRUE(lsp().hasType("DiagnosticSeverity"));
-  EXPECT_TRUE(lsp().hasType("LSPAny"));
-  EXPECT_FALSE(lsp().hasType("NoSuchType"));
-  EXPECT_FALSE(lsp().hasRequest("textDocument/publishDiagnostics"));
+  EXPECT_EQ(MetaModel::lsp317().version(), "3.17.0");
+  EXPECT_TRUE(MetaModel::lsp317().hasRequest("initialize"));
+  EXPECT_TRUE(MetaModel::lsp317().hasNotification("textDocument/publishDiagnostics"));
+  EXPECT_TRUE(MetaModel::lsp317().hasType("InitializeResult"));
+  EXPECT_TRUE(MetaModel::lsp317().hasType("DiagnosticSeverity"));
+  EXPECT_TRUE(MetaModel::lsp317().hasType("LSPAny"));
+  EXPECT_FALSE(MetaModel::lsp317().hasType("NoSuchType"));
+  EXPECT_FALSE(MetaModel::lsp317().hasRequest("textDocument/publishDiagnostics"));
 }
 
 TEST(MetaModel, CorrectInitializeResultConformsEvenStrictly) {
-  EXPECT_EQ(lsp().checkRequestResult("initialize", initializeResult()), Violations{});
-  EXPECT_EQ(lsp().checkRequestResult("initialize", initializeResult(), {.strict = true}),
-            Violations{});
+  EXPECT_EQ(MetaModel::lsp317().checkRequestResult("initialize", initializeResult()), Violations{});
+  EXPECT_EQ(
+      MetaModel::lsp317().checkRequestResult("initialize", initializeResult(), {.strict = true}),
+      Violations{});
 }
 
 TEST(MetaModel, BrokenInitializeResultIsExplained) {
@@ -59,15 +56,15 @@ TEST(MetaModel, BrokenInitializeResultIsExplained) {
   // Only the enumeration alternative of `TextDocumentSyncOptions | TextDocumentSyncKind` can
   // take a number, so its explanation stands alone; serverInfo has a literal type.
   EXPECT_EQ(
-      lsp().checkRequestResult("initialize", result),
+      MetaModel::lsp317().checkRequestResult("initialize", result),
       (Violations{
           "$.capabilities.textDocumentSync: 7 is not a value of TextDocumentSyncKind (0, 1, 2)",
           "$.serverInfo: missing required property \"name\" of { name, version? }"}));
   result["capabilities"]["textDocumentSync"] = "full";
-  EXPECT_EQ(lsp().checkRequestResult("initialize", result)[0],
+  EXPECT_EQ(MetaModel::lsp317().checkRequestResult("initialize", result)[0],
             "$.capabilities.textDocumentSync: expected TextDocumentSyncOptions | "
             "TextDocumentSyncKind, got \"full\"");
-  EXPECT_EQ(lsp().checkRequestResult("initialize", Json::object()),
+  EXPECT_EQ(MetaModel::lsp317().checkRequestResult("initialize", Json::object()),
             (Violations{"$: missing required property \"capabilities\" of InitializeResult"}));
 }
 
@@ -76,25 +73,27 @@ TEST(MetaModel, PublishDiagnosticsWithBadSeverityAndMissingRangeIsFlagged) {
                  {"version", 3},
                  {"diagnostics", {diagnostic(1), diagnostic(5), diagnostic(2)}}};
   params["diagnostics"][2].erase("range");
-  const Violations v = lsp().checkNotificationParams("textDocument/publishDiagnostics", params);
+  const Violations v =
+      MetaModel::lsp317().checkNotificationParams("textDocument/publishDiagnostics", params);
   EXPECT_EQ(v, (Violations{
                    "$.diagnostics[1].severity: 5 is not a value of DiagnosticSeverity (1, 2, 3, 4)",
                    "$.diagnostics[2]: missing required property \"range\" of Diagnostic"}));
   params["diagnostics"][1]["severity"] = 4;
   params["diagnostics"][2]["range"] = diagnostic(1)["range"];
-  EXPECT_EQ(lsp().checkNotificationParams("textDocument/publishDiagnostics", params), Violations{});
+  EXPECT_EQ(MetaModel::lsp317().checkNotificationParams("textDocument/publishDiagnostics", params),
+            Violations{});
 }
 
 TEST(MetaModel, UriWithoutSchemeIsFlagged) {
   const Json params = {{"uri", "/work/patrol.rcl"}, {"diagnostics", Json::array()}};
-  EXPECT_EQ(lsp().checkNotificationParams("textDocument/publishDiagnostics", params),
+  EXPECT_EQ(MetaModel::lsp317().checkNotificationParams("textDocument/publishDiagnostics", params),
             (Violations{"$.uri: expected DocumentUri, got \"/work/patrol.rcl\""}));
 }
 
 TEST(MetaModel, OptionalIsNotNullable) {
   Json d = diagnostic(1);
   d["severity"] = nullptr;
-  EXPECT_EQ(lsp().checkType("Diagnostic", d),
+  EXPECT_EQ(MetaModel::lsp317().checkType("Diagnostic", d),
             (Violations{"$.severity: expected DiagnosticSeverity (a uinteger), got null"}));
 }
 
@@ -105,13 +104,14 @@ TEST(MetaModel, HoverResultAcceptsEachAlternativeAndNull) {
   const Json withRange = {{"contents", {{"kind", "plaintext"}, {"value", "x"}}},
                           {"range", diagnostic(1)["range"]}};
   for (const Json& hover : {markup, marked, markedList, withRange, Json()}) {
-    EXPECT_EQ(lsp().checkRequestResult("textDocument/hover", hover), Violations{}) << hover;
+    EXPECT_EQ(MetaModel::lsp317().checkRequestResult("textDocument/hover", hover), Violations{})
+        << hover;
   }
 }
 
 TEST(MetaModel, HoverWithUnknownMarkupKindPointsAtTheClosestAlternative) {
   const Json hover = {{"contents", {{"kind", "html"}, {"value", "<b>x</b>"}}}};
-  const Violations v = lsp().checkRequestResult("textDocument/hover", hover);
+  const Violations v = MetaModel::lsp317().checkRequestResult("textDocument/hover", hover);
   ASSERT_EQ(v.size(), 2u) << testing::PrintToString(v);
   EXPECT_EQ(v[0], "$.contents: matches none of MarkupContent | MarkedString | MarkedString[]; "
                   "closest is MarkupContent:");
@@ -120,11 +120,12 @@ TEST(MetaModel, HoverWithUnknownMarkupKindPointsAtTheClosestAlternative) {
 }
 
 TEST(MetaModel, NullResultOnlyWhereTheModelAllowsIt) {
-  EXPECT_EQ(lsp().checkRequestResult("shutdown", nullptr), Violations{});
-  EXPECT_EQ(lsp().checkRequestResult("shutdown", Json::object()),
+  EXPECT_EQ(MetaModel::lsp317().checkRequestResult("shutdown", nullptr), Violations{});
+  EXPECT_EQ(MetaModel::lsp317().checkRequestResult("shutdown", Json::object()),
             (Violations{"$: expected null, got an object {}"}));
-  EXPECT_EQ(lsp().checkRequestResult("textDocument/definition", nullptr), Violations{});
-  EXPECT_EQ(lsp().checkRequestResult("initialize", nullptr),
+  EXPECT_EQ(MetaModel::lsp317().checkRequestResult("textDocument/definition", nullptr),
+            Violations{});
+  EXPECT_EQ(MetaModel::lsp317().checkRequestResult("initialize", nullptr),
             (Violations{"$: expected InitializeResult (an object), got null"}));
 }
 
@@ -135,9 +136,11 @@ TEST(MetaModel, OrTypesAcceptEveryAlternative) {
                      {"targetSelectionRange", diagnostic(1)["range"]}};
   for (const Json& result :
        {location, Json::array({location}), Json::array({link}), Json::array()}) {
-    EXPECT_EQ(lsp().checkRequestResult("textDocument/definition", result), Violations{}) << result;
+    EXPECT_EQ(MetaModel::lsp317().checkRequestResult("textDocument/definition", result),
+              Violations{})
+        << result;
   }
-  EXPECT_EQ(lsp().checkRequestResult("textDocument/definition", "a.rcl"),
+  EXPECT_EQ(MetaModel::lsp317().checkRequestResult("textDocument/definition", "a.rcl"),
             (Violations{"$: expected Definition | DefinitionLink[] | null, got \"a.rcl\""}));
 }
 
@@ -145,26 +148,26 @@ TEST(MetaModel, LspAnyAcceptsAnyJsonAndLspObjectOnlyObjects) {
   for (const Json& value :
        {Json(), Json(true), Json(-3), Json(1.5), Json("s"), Json::array({1, "a", nullptr}),
         Json{{"nested", {{"deep", {1, 2, {{"x", nullptr}}}}}}}}) {
-    EXPECT_EQ(lsp().checkType("LSPAny", value), Violations{}) << value;
+    EXPECT_EQ(MetaModel::lsp317().checkType("LSPAny", value), Violations{}) << value;
   }
-  EXPECT_EQ(lsp().checkType("LSPObject", Json{{"a", {1, 2}}}), Violations{});
-  EXPECT_EQ(lsp().checkType("LSPObject", Json::array()),
+  EXPECT_EQ(MetaModel::lsp317().checkType("LSPObject", Json{{"a", {1, 2}}}), Violations{});
+  EXPECT_EQ(MetaModel::lsp317().checkType("LSPObject", Json::array()),
             (Violations{"$: expected map<string, LSPAny>, got an array []"}));
   const Json command = {
       {"title", "Run"}, {"command", "rcl.run"}, {"arguments", {1, "x", {{"k", true}}}}};
-  EXPECT_EQ(lsp().checkType("Command", command), Violations{});
+  EXPECT_EQ(MetaModel::lsp317().checkType("Command", command), Violations{});
 }
 
 TEST(MetaModel, IntegersAreCheckedForRangeAndIntegrality) {
   const auto position = [](const Json& line) { return Json{{"line", line}, {"character", 0}}; };
-  EXPECT_EQ(lsp().checkType("Position", position(3)), Violations{});
-  EXPECT_EQ(lsp().checkType("Position", position(3.0)), Violations{});
-  EXPECT_EQ(lsp().checkType("Position", position(2147483647)), Violations{});
+  EXPECT_EQ(MetaModel::lsp317().checkType("Position", position(3)), Violations{});
+  EXPECT_EQ(MetaModel::lsp317().checkType("Position", position(3.0)), Violations{});
+  EXPECT_EQ(MetaModel::lsp317().checkType("Position", position(2147483647)), Violations{});
   for (const Json& bad : {Json(-1), Json(2147483648LL), Json(1.5), Json("3")}) {
-    EXPECT_EQ(lsp().checkType("Position", position(bad)),
+    EXPECT_EQ(MetaModel::lsp317().checkType("Position", position(bad)),
               (Violations{"$.line: expected uinteger, got " + bad.dump()}));
   }
-  EXPECT_EQ(lsp().checkType(
+  EXPECT_EQ(MetaModel::lsp317().checkType(
                 "PublishDiagnosticsParams",
                 {{"uri", "file:///a"}, {"version", -2147483648LL}, {"diagnostics", Json::array()}}),
             Violations{});
@@ -174,8 +177,9 @@ TEST(MetaModel, ExtraPropertiesAreReportedOnlyInStrictMode) {
   Json result = initializeResult();
   result["serverinfo"] = {{"name", "typo"}};
   result["capabilities"]["hoverProvider"] = {{"workDoneProgress", true}, {"colour", "red"}};
-  EXPECT_EQ(lsp().checkRequestResult("initialize", result), Violations{});
-  const Violations strict = lsp().checkRequestResult("initialize", result, {.strict = true});
+  EXPECT_EQ(MetaModel::lsp317().checkRequestResult("initialize", result), Violations{});
+  const Violations strict =
+      MetaModel::lsp317().checkRequestResult("initialize", result, {.strict = true});
   EXPECT_EQ(
       strict,
       (Violations{"$.capabilities.hoverProvider.colour: HoverOptions has no property \"colour\"",
@@ -184,40 +188,47 @@ TEST(MetaModel, ExtraPropertiesAreReportedOnlyInStrictMode) {
 
 TEST(MetaModel, EnumerationsHonourSupportsCustomValues) {
   const Json action = {{"title", "Fix"}, {"kind", "quickfix"}};
-  EXPECT_EQ(lsp().checkType("CodeAction", action), Violations{});
-  EXPECT_EQ(lsp().checkType("CodeAction", {{"title", "Fix"}, {"kind", "rcl.custom"}}),
+  EXPECT_EQ(MetaModel::lsp317().checkType("CodeAction", action), Violations{});
+  EXPECT_EQ(MetaModel::lsp317().checkType("CodeAction", {{"title", "Fix"}, {"kind", "rcl.custom"}}),
             Violations{});
-  EXPECT_EQ(lsp().checkType("CodeAction", {{"title", "Fix"}, {"kind", 3}}),
+  EXPECT_EQ(MetaModel::lsp317().checkType("CodeAction", {{"title", "Fix"}, {"kind", 3}}),
             (Violations{"$.kind: expected CodeActionKind (a string), got 3"}));
-  EXPECT_EQ(lsp().checkType("MarkupKind", "markdown"), Violations{});
-  EXPECT_EQ(lsp().checkType("MarkupKind", "html").size(), 1u);
-  EXPECT_EQ(lsp().checkType("DiagnosticSeverity", "1"),
+  EXPECT_EQ(MetaModel::lsp317().checkType("MarkupKind", "markdown"), Violations{});
+  EXPECT_EQ(MetaModel::lsp317().checkType("MarkupKind", "html").size(), 1u);
+  EXPECT_EQ(MetaModel::lsp317().checkType("DiagnosticSeverity", "1"),
             (Violations{"$: expected DiagnosticSeverity (a uinteger), got \"1\""}));
 }
 
 TEST(MetaModel, MapsCheckKeysAndValues) {
   const Json edit = {{"range", diagnostic(1)["range"]}, {"newText", "move"}};
-  EXPECT_EQ(lsp().checkType("WorkspaceEdit", {{"changes", {{"file:///a.rcl", {edit}}}}}),
-            Violations{});
-  const Violations v = lsp().checkType("WorkspaceEdit", {{"changes", {{"a.rcl", {edit, 3}}}}});
+  EXPECT_EQ(
+      MetaModel::lsp317().checkType("WorkspaceEdit", {{"changes", {{"file:///a.rcl", {edit}}}}}),
+      Violations{});
+  const Violations v =
+      MetaModel::lsp317().checkType("WorkspaceEdit", {{"changes", {{"a.rcl", {edit, 3}}}}});
   EXPECT_EQ(v, (Violations{"$.changes[\"a.rcl\"] (key): expected DocumentUri, got \"a.rcl\"",
                            "$.changes[\"a.rcl\"][1]: expected TextEdit (an object), got 3"}));
 }
 
 TEST(MetaModel, TuplesCheckLengthAndItems) {
-  EXPECT_EQ(lsp().checkType("ParameterInformation", {{"label", {0, 4}}}), Violations{});
-  EXPECT_EQ(lsp().checkType("ParameterInformation", {{"label", "speed"}}), Violations{});
+  EXPECT_EQ(MetaModel::lsp317().checkType("ParameterInformation", {{"label", {0, 4}}}),
+            Violations{});
+  EXPECT_EQ(MetaModel::lsp317().checkType("ParameterInformation", {{"label", "speed"}}),
+            Violations{});
   for (const Json& label : {Json{0}, Json{0, 1, 2}, Json{0, -1}}) {
-    EXPECT_FALSE(lsp().checkType("ParameterInformation", {{"label", label}}).empty()) << label;
+    EXPECT_FALSE(MetaModel::lsp317().checkType("ParameterInformation", {{"label", label}}).empty())
+        << label;
   }
 }
 
 TEST(MetaModel, StringLiteralsAndRedefinedInheritedProperties) {
   // CreateFile narrows ResourceOperation's `kind: string` to the literal "create".
-  EXPECT_EQ(lsp().checkType("CreateFile", {{"kind", "create"}, {"uri", "file:///new.rcl"}}),
-            Violations{});
-  EXPECT_EQ(lsp().checkType("CreateFile", {{"kind", "rename"}, {"uri", "file:///new.rcl"}}),
-            (Violations{"$.kind: expected \"create\", got \"rename\""}));
+  EXPECT_EQ(
+      MetaModel::lsp317().checkType("CreateFile", {{"kind", "create"}, {"uri", "file:///new.rcl"}}),
+      Violations{});
+  EXPECT_EQ(
+      MetaModel::lsp317().checkType("CreateFile", {{"kind", "rename"}, {"uri", "file:///new.rcl"}}),
+      (Violations{"$.kind: expected \"create\", got \"rename\""}));
 }
 
 TEST(MetaModel, InheritedPropertiesAreChecked) {
@@ -226,24 +237,25 @@ TEST(MetaModel, InheritedPropertiesAreChecked) {
   const Json params = {{"textDocument", {{"uri", "file:///a.rcl"}}},
                        {"position", {{"line", 1}, {"character", 2}}},
                        {"workDoneToken", "t1"}};
-  EXPECT_EQ(lsp().checkRequestParams("textDocument/hover", params, {.strict = true}), Violations{});
+  EXPECT_EQ(MetaModel::lsp317().checkRequestParams("textDocument/hover", params, {.strict = true}),
+            Violations{});
   Json broken = params;
   broken.erase("position");
   broken["workDoneToken"] = true;
-  EXPECT_EQ(lsp().checkRequestParams("textDocument/hover", broken),
+  EXPECT_EQ(MetaModel::lsp317().checkRequestParams("textDocument/hover", broken),
             (Violations{"$: missing required property \"position\" of HoverParams",
                         "$.workDoneToken: expected integer | string, got true"}));
 }
 
 TEST(MetaModel, ParamsPresenceFollowsTheModel) {
-  EXPECT_EQ(lsp().checkRequestParams("shutdown", nullptr), Violations{});
-  EXPECT_EQ(lsp().checkRequestParams("shutdown", Json::object()),
+  EXPECT_EQ(MetaModel::lsp317().checkRequestParams("shutdown", nullptr), Violations{});
+  EXPECT_EQ(MetaModel::lsp317().checkRequestParams("shutdown", Json::object()),
             (Violations{"$: shutdown takes no params"}));
-  EXPECT_EQ(lsp().checkRequestParams("textDocument/hover", nullptr),
+  EXPECT_EQ(MetaModel::lsp317().checkRequestParams("textDocument/hover", nullptr),
             (Violations{"$: textDocument/hover requires params (HoverParams)"}));
-  EXPECT_EQ(lsp().checkRequestParams("no/such", nullptr),
+  EXPECT_EQ(MetaModel::lsp317().checkRequestParams("no/such", nullptr),
             (Violations{"$: the model has no request 'no/such'"}));
-  EXPECT_EQ(lsp().checkType("NoSuchType", 1),
+  EXPECT_EQ(MetaModel::lsp317().checkType("NoSuchType", 1),
             (Violations{"$: the model has no type 'NoSuchType'"}));
 }
 
@@ -252,7 +264,7 @@ TEST(MetaModel, DeepValuesAreRefusedWithoutExhaustingTheStack) {
   for (int i = 0; i < 5000; ++i) {
     deep = Json::array({std::move(deep)});
   }
-  const Violations v = lsp().checkType("LSPAny", deep);
+  const Violations v = MetaModel::lsp317().checkType("LSPAny", deep);
   ASSERT_FALSE(v.empty());
   bool reported = false;
   for (const std::string& line : v) {
@@ -263,7 +275,7 @@ TEST(MetaModel, DeepValuesAreRefusedWithoutExhaustingTheStack) {
   for (int i = 0; i < 150; ++i) {
     moderate = Json::array({std::move(moderate)});
   }
-  EXPECT_EQ(lsp().checkType("LSPAny", moderate), Violations{});
+  EXPECT_EQ(MetaModel::lsp317().checkType("LSPAny", moderate), Violations{});
 }
 
 // A hand-written model for the kinds LSP 3.17 itself hardly uses.

@@ -16,51 +16,38 @@ using metamodel::ConversationChecker;
 using metamodel::MetaModel;
 using nlohmann::json;
 using ::testing::IsEmpty;
+using testing::notification;
+using testing::request;
 using testing::responseTo;
+using testing::resultOf;
 
-json request(int id, const std::string& method, json params) {
-  json m = {{"jsonrpc", "2.0"}, {"id", id}, {"method", method}};
-  if (!params.is_null()) {
-    m["params"] = std::move(params);
-  }
-  return m;
-}
+constexpr const char* kSlowUri = "file:///tmp/background/slow.rcl";
 
-json notification(const std::string& method, json params) {
-  json m = {{"jsonrpc", "2.0"}, {"method", method}};
-  if (!params.is_null()) {
-    m["params"] = std::move(params);
-  }
-  return m;
-}
-
-constexpr const char* kUri = "file:///tmp/background/slow.rcl";
-
-/// initialize, and `program` opened as kUri.
+/// initialize, and `program` opened as kSlowUri.
 std::vector<json> opened(const std::string& program) {
-  return {
-      request(1, "initialize",
-              {{"processId", nullptr}, {"rootUri", nullptr}, {"capabilities", json::object()}}),
-      notification("initialized", json::object()),
-      notification("textDocument/didOpen",
-                   {{"textDocument",
-                     {{"uri", kUri}, {"languageId", "rcl"}, {"version", 1}, {"text", program}}}})};
+  return {request(1, "initialize",
+                  {{"processId", nullptr}, {"rootUri", nullptr}, {"capabilities", json::object()}}),
+          notification("initialized", json::object()),
+          notification(
+              "textDocument/didOpen",
+              {{"textDocument",
+                {{"uri", kSlowUri}, {"languageId", "rcl"}, {"version", 1}, {"text", program}}}})};
 }
 
 json runtimeVerify(int id) {
   return request(id, "workspace/executeCommand",
-                 {{"command", "rcl.runtimeVerify"}, {"arguments", {kUri, RCL_EXAMPLE_WORLD}}});
+                 {{"command", "rcl.runtimeVerify"}, {"arguments", {kSlowUri, RCL_EXAMPLE_WORLD}}});
 }
 
 json hover(int id) {
   return request(
       id, "textDocument/hover",
-      {{"textDocument", {{"uri", kUri}}}, {"position", {{"line", 0}, {"character", 1}}}});
+      {{"textDocument", {{"uri", kSlowUri}}}, {"position", {{"line", 0}, {"character", 1}}}});
 }
 
 /// Runs the conversation; checks every server message against the meta model and that every
 /// request was answered (responseTo fails on a second answer).
-testing::ServerRun converse(std::vector<json> messages) {
+testing::ServerRun converseThenExit(std::vector<json> messages) {
   messages.push_back(request(99, "shutdown", nullptr));
   messages.push_back(notification("exit", nullptr));
   std::string text;
@@ -102,7 +89,7 @@ TEST(Background, AHoverIsAnsweredWhileAVerificationRuns) {
   std::vector<json> messages = opened(kLong);
   messages.push_back(runtimeVerify(2));
   messages.push_back(hover(3));
-  const auto run = converse(messages);
+  const auto run = converseThenExit(messages);
   ASSERT_NE(responseTo(run, 3), nullptr);
   EXPECT_TRUE((*responseTo(run, 3)).contains("result"));
   EXPECT_LT(positionOf(run, 3), positionOf(run, 2))
@@ -121,7 +108,7 @@ TEST(Background, ACancelledVerificationIsAnsweredRequestCancelledOnce) {
   messages.push_back(runtimeVerify(2));
   messages.push_back(hover(3));
   messages.push_back(notification("$/cancelRequest", {{"id", 2}}));
-  const auto run = converse(messages);
+  const auto run = converseThenExit(messages);
   const json* cancelled = responseTo(run, 2);
   ASSERT_NE(cancelled, nullptr);
   ASSERT_TRUE(cancelled->contains("error")) << "a cancelled verification has no result";
@@ -132,7 +119,7 @@ TEST(Background, ACancelledVerificationIsAnsweredRequestCancelledOnce) {
 TEST(Background, TheRuntimeDiagnosticsOfAVerificationArePublished) {
   std::vector<json> messages = opened("slam;\nturnright 90;\nforward 3;\n"); // into the wall
   messages.push_back(runtimeVerify(2));
-  const auto run = converse(messages);
+  const auto run = converseThenExit(messages);
   const json* verified = responseTo(run, 2);
   ASSERT_NE(verified, nullptr);
   EXPECT_EQ((*verified)["result"]["status"], "error");

@@ -13,24 +13,11 @@ namespace {
 
 using nlohmann::json;
 using ::testing::IsEmpty;
+using testing::notification;
+using testing::request;
+using testing::resultOf;
 
-constexpr const char* kUri = "file:///pull.rcl";
-
-json request(int id, const std::string& method, json params) {
-  json m = {{"jsonrpc", "2.0"}, {"id", id}, {"method", method}};
-  if (!params.is_null()) {
-    m["params"] = std::move(params);
-  }
-  return m;
-}
-
-json notification(const std::string& method, json params) {
-  json m = {{"jsonrpc", "2.0"}, {"method", method}};
-  if (!params.is_null()) {
-    m["params"] = std::move(params);
-  }
-  return m;
-}
+constexpr const char* kPullUri = "file:///pull.rcl";
 
 json initialize(json capabilities) {
   return request(1, "initialize",
@@ -40,17 +27,18 @@ json initialize(json capabilities) {
 json didOpen(const std::string& text) {
   return notification(
       "textDocument/didOpen",
-      {{"textDocument", {{"uri", kUri}, {"languageId", "rcl"}, {"version", 1}, {"text", text}}}});
+      {{"textDocument",
+        {{"uri", kPullUri}, {"languageId", "rcl"}, {"version", 1}, {"text", text}}}});
 }
 
 json didChange(int version, const std::string& text) {
   return notification("textDocument/didChange",
-                      {{"textDocument", {{"uri", kUri}, {"version", version}}},
+                      {{"textDocument", {{"uri", kPullUri}, {"version", version}}},
                        {"contentChanges", json::array({{{"text", text}}})}});
 }
 
 json pull(int id, const std::optional<std::string>& previous = std::nullopt) {
-  json params = {{"textDocument", {{"uri", kUri}}}};
+  json params = {{"textDocument", {{"uri", kPullUri}}}};
   if (previous) {
     params["previousResultId"] = *previous;
   }
@@ -59,8 +47,8 @@ json pull(int id, const std::optional<std::string>& previous = std::nullopt) {
 
 /// Runs `messages`, checks every message of both sides against the meta model (the client's
 /// `answers` to the server's requests after the server's messages), and returns the run.
-testing::ServerRun converse(const std::vector<json>& messages,
-                            const std::vector<json>& answers = {}) {
+testing::ServerRun converseWithAnswers(const std::vector<json>& messages,
+                                       const std::vector<json>& answers = {}) {
   std::string input;
   for (const json& m : messages) {
     input += m.dump() + "\n---\n";
@@ -83,14 +71,6 @@ testing::ServerRun converse(const std::vector<json>& messages,
   return run;
 }
 
-const json& resultOf(const testing::ServerRun& run, int id) {
-  const json* response = testing::responseTo(run, id);
-  if (response == nullptr || !response->contains("result")) {
-    throw std::runtime_error("no result for request " + std::to_string(id));
-  }
-  return (*response)["result"];
-}
-
 size_t pushes(const testing::ServerRun& run) {
   return static_cast<size_t>(
       std::count_if(run.messages.begin(), run.messages.end(), [](const json& m) {
@@ -101,11 +81,11 @@ size_t pushes(const testing::ServerRun& run) {
 const json kPullClient = {{"textDocument", {{"diagnostic", {{"dynamicRegistration", false}}}}}};
 
 TEST(PullDiagnostics, APullingClientIsNeverPushedDiagnostics) {
-  const auto run =
-      converse({initialize(kPullClient), notification("initialized", json::object()),
-                didOpen("forward 1\n"), pull(2), didChange(2, "forward 2\n"), pull(3),
-                notification("textDocument/didClose", {{"textDocument", {{"uri", kUri}}}}),
-                request(4, "shutdown", nullptr), notification("exit", nullptr)});
+  const auto run = converseWithAnswers(
+      {initialize(kPullClient), notification("initialized", json::object()), didOpen("forward 1\n"),
+       pull(2), didChange(2, "forward 2\n"), pull(3),
+       notification("textDocument/didClose", {{"textDocument", {{"uri", kPullUri}}}}),
+       request(4, "shutdown", nullptr), notification("exit", nullptr)});
   EXPECT_EQ(pushes(run), 0u);
   EXPECT_EQ(resultOf(run, 2)["kind"], "full");
   ASSERT_EQ(resultOf(run, 2)["items"].size(), 1u);
@@ -114,9 +94,9 @@ TEST(PullDiagnostics, APullingClientIsNeverPushedDiagnostics) {
 }
 
 TEST(PullDiagnostics, AClientWithoutTheCapabilityIsPushedThem) {
-  const auto run = converse({initialize(json::object()),
-                             notification("initialized", json::object()), didOpen("forward 1\n"),
-                             request(4, "shutdown", nullptr), notification("exit", nullptr)});
+  const auto run = converseWithAnswers(
+      {initialize(json::object()), notification("initialized", json::object()),
+       didOpen("forward 1\n"), request(4, "shutdown", nullptr), notification("exit", nullptr)});
   EXPECT_EQ(pushes(run), 1u);
 }
 
@@ -128,7 +108,7 @@ TEST(PullDiagnostics, TheSameResultIdIsAnsweredUnchanged) {
                                      didOpen("forward 1\n"), pull(2)};
   auto first = opening;
   first.push_back(notification("exit", nullptr));
-  const std::string id = resultOf(converse(first), 2)["resultId"].get<std::string>();
+  const std::string id = resultOf(converseWithAnswers(first), 2)["resultId"].get<std::string>();
 
   auto second = opening;
   for (const json& m : {pull(3, id),
@@ -137,7 +117,7 @@ TEST(PullDiagnostics, TheSameResultIdIsAnsweredUnchanged) {
                         pull(5, id), notification("exit", nullptr)}) {
     second.push_back(m);
   }
-  const auto run = converse(second);
+  const auto run = converseWithAnswers(second);
   EXPECT_EQ(resultOf(run, 2)["resultId"], id); // the same diagnostics give the same id
   EXPECT_EQ(resultOf(run, 3), (json{{"kind", "unchanged"}, {"resultId", id}}));
   EXPECT_EQ(resultOf(run, 4), (json{{"kind", "unchanged"}, {"resultId", id}}));
@@ -149,12 +129,12 @@ TEST(PullDiagnostics, ASettingsChangeAsksThePullingClientToPullAgain) {
   json capabilities = kPullClient;
   capabilities["workspace"] = {{"diagnostics", {{"refreshSupport", true}}}};
   const auto run =
-      converse({initialize(capabilities), notification("initialized", json::object()),
-                didOpen("x = 1;\n"), pull(2),
-                notification("workspace/didChangeConfiguration",
-                             {{"settings", {{"rcl", {{"warnings", false}}}}}}),
-                pull(3), request(4, "shutdown", nullptr), notification("exit", nullptr)},
-               {{{"jsonrpc", "2.0"}, {"id", "rcl/1"}, {"result", nullptr}}});
+      converseWithAnswers({initialize(capabilities), notification("initialized", json::object()),
+                           didOpen("x = 1;\n"), pull(2),
+                           notification("workspace/didChangeConfiguration",
+                                        {{"settings", {{"rcl", {{"warnings", false}}}}}}),
+                           pull(3), request(4, "shutdown", nullptr), notification("exit", nullptr)},
+                          {{{"jsonrpc", "2.0"}, {"id", "rcl/1"}, {"result", nullptr}}});
   EXPECT_EQ(pushes(run), 0u);
   EXPECT_EQ(resultOf(run, 2)["items"][0]["code"], "M101"); // unused x
   EXPECT_THAT(resultOf(run, 3)["items"], IsEmpty());

@@ -16,9 +16,12 @@ namespace {
 
 using nlohmann::json;
 using ::testing::IsEmpty;
+using testing::notification;
+using testing::request;
+using testing::resultOf;
 
 constexpr int kGroups = 25000; // four statements each
-constexpr const char* kUri = "file:///hostile.rcl";
+constexpr const char* kHostileUri = "file:///hostile.rcl";
 
 /// "v = 1; forward v; say "é😀"; goto 1, v, 90; " a kGroups times, after "slam; " and before
 /// "forward missing;" (the one diagnostic).
@@ -42,32 +45,9 @@ uint32_t utf16Length(std::string_view text) {
   return units;
 }
 
-json request(int id, const std::string& method, json params) {
-  json m = {{"jsonrpc", "2.0"}, {"id", id}, {"method", method}};
-  if (!params.is_null()) {
-    m["params"] = std::move(params);
-  }
-  return m;
-}
-
-json notification(const std::string& method, json params) {
-  json m = {{"jsonrpc", "2.0"}, {"method", method}};
-  if (!params.is_null()) {
-    m["params"] = std::move(params);
-  }
-  return m;
-}
-
 json at(uint32_t character) {
-  return {{"textDocument", {{"uri", kUri}}}, {"position", {{"line", 0}, {"character", character}}}};
-}
-
-const json& resultOf(const testing::ServerRun& run, int id) {
-  const json* response = testing::responseTo(run, id);
-  if (response == nullptr || !response->contains("result")) {
-    throw std::runtime_error("no result for request " + std::to_string(id));
-  }
-  return (*response)["result"];
+  return {{"textDocument", {{"uri", kHostileUri}}},
+          {"position", {{"line", 0}, {"character", character}}}};
 }
 
 TEST(HostileDocument, EveryRequestAboutA100000StatementLineIsAnswered) {
@@ -76,7 +56,7 @@ TEST(HostileDocument, EveryRequestAboutA100000StatementLineIsAnswered) {
   const uint32_t missing = utf16Length(text.substr(0, text.rfind("missing")));
   const uint32_t lastV = utf16Length(text.substr(0, text.rfind(" v, 90") + 1));
   const uint32_t lastGotoComma = utf16Length(text.substr(0, text.rfind(" v, 90")));
-  const json document = {{"textDocument", {{"uri", kUri}}}};
+  const json document = {{"textDocument", {{"uri", kHostileUri}}}};
   const json wholeLine = {{"start", {{"line", 0}, {"character", 0}}},
                           {"end", {{"line", 0}, {"character", lineUnits}}}};
   const json capabilities = {
@@ -86,36 +66,37 @@ TEST(HostileDocument, EveryRequestAboutA100000StatementLineIsAnswered) {
       request(1, "initialize",
               {{"processId", nullptr}, {"rootUri", nullptr}, {"capabilities", capabilities}}),
       notification("initialized", json::object()),
-      notification("textDocument/didOpen",
-                   {{"textDocument",
-                     {{"uri", kUri}, {"languageId", "rcl"}, {"version", 1}, {"text", text}}}}),
+      notification(
+          "textDocument/didOpen",
+          {{"textDocument",
+            {{"uri", kHostileUri}, {"languageId", "rcl"}, {"version", 1}, {"text", text}}}}),
       request(2, "textDocument/diagnostic", document),
       request(3, "textDocument/semanticTokens/full", document),
       request(4, "textDocument/semanticTokens/full/delta",
-              {{"textDocument", {{"uri", kUri}}}, {"previousResultId", "1"}}),
+              {{"textDocument", {{"uri", kHostileUri}}}, {"previousResultId", "1"}}),
       request(5, "textDocument/foldingRange", document),
       request(6, "textDocument/documentSymbol", document),
       request(7, "textDocument/inlayHint",
-              {{"textDocument", {{"uri", kUri}}}, {"range", wholeLine}}),
+              {{"textDocument", {{"uri", kHostileUri}}}, {"range", wholeLine}}),
       request(8, "textDocument/hover", at(lastV)),
       request(9, "textDocument/definition", at(lastV)),
       request(10, "textDocument/references",
-              {{"textDocument", {{"uri", kUri}}},
+              {{"textDocument", {{"uri", kHostileUri}}},
                {"position", {{"line", 0}, {"character", lastV}}},
                {"context", {{"includeDeclaration", true}}}}),
       request(11, "textDocument/prepareRename", at(lastV)),
       request(12, "textDocument/rename",
-              {{"textDocument", {{"uri", kUri}}},
+              {{"textDocument", {{"uri", kHostileUri}}},
                {"position", {{"line", 0}, {"character", lastV}}},
                {"newName", "w"}}),
       request(13, "textDocument/completion", at(lineUnits)),
       request(14, "textDocument/signatureHelp", at(lastGotoComma + 1)),
       request(15, "textDocument/codeAction",
-              {{"textDocument", {{"uri", kUri}}},
+              {{"textDocument", {{"uri", kHostileUri}}},
                {"range", wholeLine},
                {"context", {{"diagnostics", json::array()}}}}),
       request(16, "textDocument/formatting",
-              {{"textDocument", {{"uri", kUri}}},
+              {{"textDocument", {{"uri", kHostileUri}}},
                {"options", {{"tabSize", 4}, {"insertSpaces", true}}}}),
       request(17, "shutdown", nullptr),
       notification("exit", nullptr)};
@@ -164,7 +145,7 @@ TEST(HostileDocument, EveryRequestAboutA100000StatementLineIsAnswered) {
   EXPECT_EQ(resultOf(run, 9).size(), static_cast<size_t>(kGroups));
   EXPECT_EQ(resultOf(run, 10).size(), 3u * kGroups);
   EXPECT_EQ(resultOf(run, 11)["placeholder"], "v");
-  EXPECT_EQ(resultOf(run, 12)["changes"][kUri].size(), 3u * kGroups);
+  EXPECT_EQ(resultOf(run, 12)["changes"][kHostileUri].size(), 3u * kGroups);
   bool offersV = false;
   for (const json& item : resultOf(run, 13)["items"]) {
     offersV = offersV || item["label"] == "v";

@@ -14,7 +14,10 @@ using metamodel::ConversationChecker;
 using metamodel::MetaModel;
 using nlohmann::json;
 using ::testing::IsEmpty;
+using testing::notification;
+using testing::request;
 using testing::responseTo;
+using testing::resultOf;
 using testing::runServerOn;
 
 std::string delimited(const std::vector<json>& messages) {
@@ -23,22 +26,6 @@ std::string delimited(const std::vector<json>& messages) {
     text += m.dump() + "\n---\n";
   }
   return text;
-}
-
-json request(int id, const std::string& method, json params = json::object()) {
-  json m = {{"jsonrpc", "2.0"}, {"id", id}, {"method", method}};
-  if (!params.is_null()) {
-    m["params"] = std::move(params);
-  }
-  return m;
-}
-
-json notification(const std::string& method, json params = json::object()) {
-  json m = {{"jsonrpc", "2.0"}, {"method", method}};
-  if (!params.is_null()) {
-    m["params"] = std::move(params);
-  }
-  return m;
 }
 
 json initializeRequest(int id = 1, json capabilities = json::object()) {

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rcl::lsp::testing {
@@ -74,6 +75,35 @@ inline const nlohmann::json* responseTo(const ServerRun& run, const nlohmann::js
     }
   }
   return found;
+}
+
+/// A JSON-RPC request; a null `params` is left out.
+inline nlohmann::json request(int id, const std::string& method,
+                              nlohmann::json params = nlohmann::json::object()) {
+  nlohmann::json m = {{"jsonrpc", "2.0"}, {"id", id}, {"method", method}};
+  if (!params.is_null()) {
+    m["params"] = std::move(params);
+  }
+  return m;
+}
+
+/// A JSON-RPC notification; a null `params` is left out.
+inline nlohmann::json notification(const std::string& method,
+                                   nlohmann::json params = nlohmann::json::object()) {
+  nlohmann::json m = {{"jsonrpc", "2.0"}, {"method", method}};
+  if (!params.is_null()) {
+    m["params"] = std::move(params);
+  }
+  return m;
+}
+
+/// The result of request `id`; throws when the server sent none (or an error).
+inline const nlohmann::json& resultOf(const ServerRun& run, int id) {
+  const nlohmann::json* response = responseTo(run, id);
+  if (response == nullptr || !response->contains("result")) {
+    throw std::runtime_error("no result for request " + std::to_string(id));
+  }
+  return (*response)["result"];
 }
 
 /// The meta model cannot check a response to a method it does not define; a MethodNotFound

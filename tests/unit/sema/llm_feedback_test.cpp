@@ -2,6 +2,7 @@
 // prerequisite messages that name the path really lacking the command, hints and fix-its that
 // are right, warnings that are true. Each fix-it is applied and the program checked again: a
 // fix-it must fix.
+#include "checked.h"
 #include "pipeline/compilation.h"
 
 #include <algorithm>
@@ -10,39 +11,8 @@
 namespace rcl {
 namespace {
 
-struct Checked {
-  Compilation c;
-  explicit Checked(std::string text) : c(SourceText("t.rcl", std::move(text))) {}
-  /// "line:code" of every diagnostic.
-  std::vector<std::string> codes() const {
-    std::vector<std::string> out;
-    for (const Diagnostic& d : c.diagnostics()) {
-      out.push_back(std::to_string(c.source().lineColumn(d.range.begin).line) + ":" + d.code);
-    }
-    return out;
-  }
-  const Diagnostic& at(const std::string& lineCode) const {
-    const std::vector<std::string> all = codes();
-    const auto it = std::find(all.begin(), all.end(), lineCode);
-    if (it == all.end()) {
-      ADD_FAILURE() << "no " << lineCode;
-      return c.diagnostics().front();
-    }
-    return c.diagnostics()[static_cast<size_t>(it - all.begin())];
-  }
-  /// The text with the first fix of `d` applied.
-  std::string fixed(const Diagnostic& d) const {
-    EXPECT_FALSE(d.fixes.empty()) << d.message;
-    if (d.fixes.empty()) {
-      return c.source().text();
-    }
-    const FixIt& f = d.fixes.front();
-    std::string text = c.source().text();
-    text.replace(f.range.begin, f.range.end - f.range.begin, f.newText);
-    return text;
-  }
-};
-using Codes = std::vector<std::string>;
+using test::Checked;
+using test::Codes;
 
 bool contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;

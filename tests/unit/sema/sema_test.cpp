@@ -1,5 +1,6 @@
 // Semantic analysis through the whole pipeline: each rule, both ways, and the path-sensitive
 // cases. (tests/golden/semantic holds one file per rule with its exact JSON as well.)
+#include "checked.h"
 #include "pipeline/compilation.h"
 #include "programs/program_generator.h"
 
@@ -8,20 +9,8 @@
 namespace rcl {
 namespace {
 
-struct Checked {
-  Compilation c;
-  explicit Checked(std::string text) : c(SourceText("t.rcl", std::move(text))) {}
-  /// "line:code" of every diagnostic.
-  std::vector<std::string> codes() const {
-    std::vector<std::string> out;
-    for (const Diagnostic& d : c.diagnostics()) {
-      out.push_back(std::to_string(c.source().lineColumn(d.range.begin).line) + ":" + d.code);
-    }
-    return out;
-  }
-  const Diagnostic& first() const { return c.diagnostics().front(); }
-};
-using Codes = std::vector<std::string>;
+using test::Checked;
+using test::Codes;
 
 TEST(Semantics, PaperTableTwoSemanticRows) {
   // Each gives exactly one diagnostic, an error of phase semantic on its line.

@@ -19,7 +19,6 @@ constexpr double kExampleReach = 0.78;
 // The bottle on the kitchen table (rcl-world.yaml): box centre, the point grasp targets.
 const Eigen::Vector3d kBottle(8.7, 2.6, 0.75 + 0.25 / 2);
 // "the bottle is graspable from (8.1, 2.6, 0)".
-constexpr Pose2D kBottleBase{8.1, 2.6, 0};
 
 void expectReached(const RobotModel& robot, Pose2D base, const Eigen::Vector3d& targetInMap,
                    const ArmResult& result) {

@@ -90,7 +90,6 @@ TEST(ArmCollision, TheGripperLinkFarFromTheTargetStillCounts) {
 const Eigen::AlignedBox3d kBottleBox = objectBox(8.7, 2.6, 0.75, 0.07, 0.07, 0.25);
 const Eigen::AlignedBox3d kTableTop(Eigen::Vector3d(8.6, 2.2, 0.70),
                                     Eigen::Vector3d(9.8, 3.0, 0.75));
-constexpr Pose2D kBottleBase{8.1, 2.6, 0};
 
 std::unique_ptr<octomap::OcTree> kitchen() {
   auto tree = emptyTree(0.05);

@@ -16,6 +16,9 @@ class OcTree;
 
 namespace rcl::verifier::test {
 
+/// Where the example world's bottle is grasped from: the base pose in front of its table.
+constexpr Pose2D kBottleBase{8.1, 2.6, 0};
+
 /// examples/world/robot.urdf, as the example world names its parts.
 RobotModel exampleRobot();
 

@@ -9,10 +9,6 @@
 namespace rcl::verifier::test {
 namespace {
 
-using V = PlanResult::Verdict;
-constexpr double kRes = 0.05;
-const Footprint kRobot = rectangle(0.55, 0.45); // front reach 0.275
-
 WorldObject box(std::string name, double x, double y, double z, double sx, double sy, double sz) {
   WorldObject o;
   o.name = std::move(name);

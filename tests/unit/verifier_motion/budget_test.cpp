@@ -11,10 +11,6 @@
 namespace rcl::verifier::test {
 namespace {
 
-using V = PlanResult::Verdict;
-constexpr double kRes = 0.05;
-const Footprint kRobot = rectangle(0.55, 0.45); // inscribed 0.225, circumscribed 0.355
-
 // 8 x 4 m; a wall at x 3.9 .. 4.1 with a 0.6 m doorway: narrower than the circumscribed circle
 // (0.71 m), wider than the robot (0.45 m), so only the (x, y, yaw) search decides it.
 OccupancyGrid narrowDoorway() {

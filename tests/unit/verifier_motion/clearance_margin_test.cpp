@@ -15,8 +15,6 @@
 namespace rcl::verifier::test {
 namespace {
 
-constexpr double kRes = 0.05;
-const Footprint kRobot = rectangle(0.55, 0.45); // the example robot, margin included
 const double kReach = std::hypot(0.275, 0.225); // its circumscribed radius
 
 double radians(double degrees) {

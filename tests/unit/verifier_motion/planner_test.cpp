@@ -11,9 +11,6 @@
 namespace rcl::verifier::test {
 namespace {
 
-using V = PlanResult::Verdict;
-constexpr double kRes = 0.05;
-const Footprint kRobot = rectangle(0.55, 0.45); // inscribed 0.225, circumscribed 0.355
 const Pose2D kStart{2, 2, 0};
 const Pose2D kGoal{6, 2, 0};
 

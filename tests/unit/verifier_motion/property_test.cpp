@@ -19,8 +19,6 @@
 namespace rcl::verifier::test {
 namespace {
 
-using V = PlanResult::Verdict;
-
 bool blocked(const OccupancyGrid& map, int x, int y) {
   return !map.contains({x, y}) || map[Cell{x, y}] != OccupancyGrid::kFree;
 }

@@ -12,10 +12,6 @@
 namespace rcl::verifier::test {
 namespace {
 
-constexpr std::int8_t F = OccupancyGrid::kFree;
-constexpr std::int8_t O = OccupancyGrid::kOccupied;
-constexpr std::int8_t U = OccupancyGrid::kUnknown;
-
 OccupancyGrid loadPgm(TempDir& dir, const std::string& image, const std::string& extra = "") {
   dir.write("map.pgm", image);
   return loadMap(dir.write("map.yaml", mapYaml("map.pgm", extra)));

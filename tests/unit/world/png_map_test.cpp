@@ -12,10 +12,6 @@
 namespace rcl::verifier::test {
 namespace {
 
-constexpr std::int8_t F = OccupancyGrid::kFree;
-constexpr std::int8_t O = OccupancyGrid::kOccupied;
-constexpr std::int8_t U = OccupancyGrid::kUnknown;
-
 PngSpec makePng(int width, int height, int colourType, int bitDepth, std::vector<int> samples) {
   PngSpec spec;
   spec.width = width;

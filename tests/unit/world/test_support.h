@@ -3,6 +3,7 @@
 // LoadError.
 
 #include "world/load_error.h"
+#include "world/occupancy_grid.h"
 
 #include <array>
 #include <cstdint>
@@ -15,6 +16,11 @@
 namespace rcl::verifier::test {
 
 namespace fs = std::filesystem;
+
+/// Cell values spelt short, for maps written out cell by cell in the tests.
+constexpr std::int8_t F = OccupancyGrid::kFree;
+constexpr std::int8_t O = OccupancyGrid::kOccupied;
+constexpr std::int8_t U = OccupancyGrid::kUnknown;
 
 fs::path fixture(const std::string& name); // tests/data/world/<name>
 fs::path realMap(const std::string& name); // the shared real ROS maps
