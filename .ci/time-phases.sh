@@ -2,6 +2,8 @@
 # Times each phase of the test command (docs/hardening.md): wall and CPU time (user + sys of all
 # children) per phase, appended to $RCL_TIMES (default phase-times.txt). Run it in a clean clone;
 # RCL_COLD_CCACHE=DIR uses DIR, emptied first, as the ccache, to measure a machine without one.
+# RCL_PHASES="deps build ctest asan-quick" runs only those phases: these four are the README's
+# test command outside CI; asan, tsan and fuzz are what CI adds.
 set -uo pipefail
 cd "$(dirname "$0")/.."
 TIMES="${RCL_TIMES:-$PWD/phase-times.txt}"
@@ -9,9 +11,11 @@ if [ -n "${RCL_COLD_CCACHE:-}" ]; then
   export CCACHE_DIR="$RCL_COLD_CCACHE"
   rm -rf "$CCACHE_DIR" && mkdir -p "$CCACHE_DIR"
 fi
+PHASES=" ${RCL_PHASES:-deps build ctest asan-quick asan tsan fuzz} "
 phase() {
   local name=$1
   shift
+  [[ $PHASES == *" $name "* ]] || return 0
   /usr/bin/time -f "$name rc=%x wall=%e s cpu=%U+%S s" -a -o "$TIMES" "$@" >"phase-$name.log" 2>&1
   echo "  load average after $name: $(cut -d' ' -f1-3 /proc/loadavg)" >>"$TIMES"
 }
