@@ -58,8 +58,14 @@ if [ ${#missing[@]} -gt 0 ]; then
   SUDO=""
   if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
   export DEBIAN_FRONTEND=noninteractive
+  # dpkg syncs every file it unpacks; the quickstart's 140 packages are tens of thousands of
+  # header files, and on a VM disk the syncs were two thirds of the install (150 s against 45 s
+  # without them: docs/hardening.md, "Cost"). A crash in the middle leaves dpkg to be repaired
+  # either way (`dpkg --configure -a`, then this script again); RCL_APT_SAFE_IO=1 keeps the syncs.
+  unsafe_io=(-o Dpkg::Options::=--force-unsafe-io)
+  [ "${RCL_APT_SAFE_IO:-0}" = 1 ] && unsafe_io=()
   $SUDO apt-get update -qq
-  $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+  $SUDO apt-get install -y -qq --no-install-recommends "${unsafe_io[@]}" "${missing[@]}"
 fi
 
 for g in "${groups[@]}"; do
