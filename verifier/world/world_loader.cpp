@@ -6,6 +6,7 @@
 #include "world/map_loader.h"
 #include "world/octomap_loader.h"
 #include "world/urdf_loader.h"
+#include "world/world_objects.h"
 #include "world/yaml_fields.h"
 
 #include <algorithm>
@@ -59,49 +60,6 @@ Pose2D readStart(const detail::Fields& top) {
   const double yawDegrees = start.numberOr("yaw", 0.0);
   const double yaw = std::remainder(yawDegrees * std::numbers::pi / 180.0, 2 * std::numbers::pi);
   return {start.number("x"), start.number("y"), yaw};
-}
-
-std::vector<WorldObject> readObjects(const detail::Fields& top) {
-  std::vector<WorldObject> objects;
-  const auto list = top.find("objects");
-  if (!list) {
-    return objects;
-  }
-  if (!list->IsSequence()) {
-    top.fail("objects", "expected a list of objects, got " + detail::describe(*list), *list);
-  }
-  std::map<std::string, std::size_t, std::less<>> seen;
-  for (std::size_t i = 0; i < list->size(); ++i) {
-    const YAML::Node item = (*list)[i];
-    const std::string prefix = "objects[" + std::to_string(i) + "]";
-    const detail::Fields fields(top.file(), item, prefix);
-    fields.rejectUnknown({"name", "x", "y", "z", "size", "visible"});
-    WorldObject object;
-    object.name = fields.text("name");
-    if (const auto [it, inserted] = seen.emplace(object.name, i); !inserted) {
-      fields.fail("name",
-                  "duplicate object name '" + object.name + "' (also objects[" +
-                      std::to_string(it->second) + "])",
-                  fields.require("name"));
-    }
-    object.x = fields.number("x");
-    object.y = fields.number("y");
-    object.z = fields.number("z");
-    const std::vector<double> size = fields.numbers("size", 3, "[sx, sy, sz]");
-    if (*std::min_element(size.begin(), size.end()) <= 0) {
-      fields.fail("size",
-                  "sizes must be positive, got [" + formatNumber(size[0], NumberFormat::yaml()) +
-                      ", " + formatNumber(size[1], NumberFormat::yaml()) + ", " +
-                      formatNumber(size[2], NumberFormat::yaml()) + "]",
-                  fields.require("size"));
-    }
-    object.sizeX = size[0];
-    object.sizeY = size[1];
-    object.sizeZ = size[2];
-    object.visible = fields.boolean("visible", true);
-    objects.push_back(std::move(object));
-  }
-  return objects;
 }
 
 std::vector<std::string> readUserInputs(const detail::Fields& top) {
@@ -158,7 +116,7 @@ World loadWorld(const std::filesystem::path& worldFile) {
   const std::string file = detail::displayPath(worldFile);
   const YAML::Node root = detail::loadYamlMapping(worldFile, kMaxWorldYamlBytes);
   const detail::Fields top(file, root, "");
-  top.rejectUnknown({"map", "truth", "octomap", "robot", "start", "objects", "user_inputs"});
+  detail::rejectUnknownWorldKeys(top);
 
   // Every field is checked before any named file is read, so a typo is reported first.
   const std::filesystem::path mapPath = referencedFile(top, worldFile, "map");
@@ -172,7 +130,7 @@ World loadWorld(const std::filesystem::path& worldFile) {
   }
   const RobotSpec spec = readRobot(top, worldFile);
   const Pose2D start = readStart(top);
-  std::vector<WorldObject> objects = readObjects(top);
+  std::vector<WorldObject> objects = detail::readObjects(top);
   std::vector<std::string> userInputs = readUserInputs(top);
 
   World world;
