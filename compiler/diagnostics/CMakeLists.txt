@@ -5,6 +5,7 @@ add_library(rcl_diagnostics STATIC
   render_text.cpp
   render_human.cpp
   render_json.cpp
+  read_json.cpp
   render_sarif.cpp
   render_llm.cpp)
 target_include_directories(rcl_diagnostics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -1,5 +1,6 @@
 // The JSON renderer: spec section 7 field by field.
 
+#include "diagnostics/read_json.h"
 #include "diagnostics/render.h"
 #include "diagnostics/render_json.h"
 #include "test_support.h"
@@ -139,6 +140,58 @@ TEST(JsonRenderer, EmbedsInPlainJsonDocuments) {
   json document;
   document["result"] = fileToJson({source, {error("S002", after(source, "forward 1"), "x")}});
   EXPECT_EQ(document["result"]["diagnostics"][0]["code"], "S002");
+}
+
+// diagnosticFromJson is the writer's inverse: what rcl-lsp publishes for rcl.runtimeVerify is
+// read back from the verification JSON rclc-world prints (lsp/server/runtime_verify.h).
+void expectSame(const Diagnostic& read, const Diagnostic& written) {
+  EXPECT_EQ(read.phase, written.phase);
+  EXPECT_EQ(read.severity, written.severity);
+  EXPECT_EQ(read.code, written.code);
+  EXPECT_EQ(read.range.begin, written.range.begin);
+  EXPECT_EQ(read.range.end, written.range.end);
+  EXPECT_EQ(read.message, written.message);
+  EXPECT_EQ(read.hint, written.hint);
+  ASSERT_EQ(read.fixes.size(), written.fixes.size());
+  for (size_t i = 0; i < read.fixes.size(); ++i) {
+    EXPECT_EQ(read.fixes[i].title, written.fixes[i].title);
+    EXPECT_EQ(read.fixes[i].range.begin, written.fixes[i].range.begin);
+    EXPECT_EQ(read.fixes[i].range.end, written.fixes[i].range.end);
+    EXPECT_EQ(read.fixes[i].newText, written.fixes[i].newText);
+  }
+  ASSERT_EQ(read.related.size(), written.related.size());
+  for (size_t i = 0; i < read.related.size(); ++i) {
+    EXPECT_EQ(read.related[i].range.begin, written.related[i].range.begin);
+    EXPECT_EQ(read.related[i].range.end, written.related[i].range.end);
+    EXPECT_EQ(read.related[i].message, written.related[i].message);
+  }
+  EXPECT_EQ(read.unnecessary, written.unnecessary);
+}
+
+TEST(JsonReader, ReadsBackEveryFieldAtTheSameBytes) {
+  // Multi-byte characters before the ranges: columns count code points, offsets bytes.
+  const SourceText source("a.rcl", "say \"héllo 🤖\"; x = 1;\r\nforward 1\ngoto 1, 4;\n");
+  Diagnostic missing = error("S002", after(source, "forward 1"), "missing ';'", "add ';'");
+  missing.fixes.push_back({"Insert ';'", after(source, "forward 1"), ";"});
+  Diagnostic unused = warning("M101", rangeOf(source, "x"), "variable 'x' is never used");
+  unused.unnecessary = true;
+  unused.related.push_back({rangeOf(source, "x = 1"), "assigned here"});
+  const Diagnostic runtime = makeDiagnostic(Phase::Runtime, Severity::Info, "R101",
+                                            rangeOf(source, "goto 1, 4"), "unknown space", "");
+  for (const Diagnostic& d : {missing, unused, runtime}) {
+    const nlohmann::ordered_json written = diagnosticToJson(source, d);
+    expectSame(diagnosticFromJson(source, nlohmann::ordered_json::parse(written.dump())), d);
+  }
+}
+
+TEST(JsonReader, RefusesWhatIsNotADiagnostic) {
+  const SourceText source("a.rcl", "slam;\n");
+  nlohmann::ordered_json j =
+      diagnosticToJson(source, error("S002", rangeOf(source, "slam"), "missing ';'"));
+  j["phase"] = "cosmic";
+  EXPECT_THROW(diagnosticFromJson(source, j), std::runtime_error);
+  j.erase("phase");
+  EXPECT_ANY_THROW(diagnosticFromJson(source, j));
 }
 
 } // namespace
