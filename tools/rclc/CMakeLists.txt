@@ -33,6 +33,7 @@ add_executable(rclc-world
   world/verify_command.cpp
   world/run_command.cpp
   world/eval_command.cpp
+  world/lsp_verify_command.cpp
   world/eval/programs.cpp
   world/eval/record.cpp
   world/eval/summary.cpp

@@ -1,5 +1,6 @@
 // rclc-world: the part of rclc that runs what needs the runtime verifier (verify, run,
-// eval, feedback --world, prompt --world), started by rclc with the user's command line (part.h).
+// eval, feedback --world, prompt --world), started by rclc with the user's command line (part.h),
+// and rcl-lsp's rcl.runtimeVerify (lsp-verify), started by the language server.
 #include "api/environment.h"
 #include "api/verify.h"
 #include "rclc/commands.h"
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
       addVerifyCommand(*app, runVerify),
       addRunCommand(*app, runClosedLoop),
       addEvalCommand(*app, runEval),
+      addLspVerifyCommand(*app),
   };
   return runSubcommands(*app, table, Part::World, argc, argv);
 }

@@ -1,5 +1,6 @@
 #pragma once
-// The bodies of rclc verify, rclc run and rclc eval (rclc-world).
+// The bodies of rclc verify, rclc run and rclc eval (rclc-world), and the language server's
+// verification (lsp-verify).
 #include "rclc/commands.h"
 
 namespace rcl::rclc {
@@ -10,5 +11,9 @@ int runVerify(const VerifyCommandOptions& options);
 int runClosedLoop(const RunCommandOptions& options);
 /// rclc eval: the closed loop over folders of programs, or --merge of shard runs.
 int runEval(const EvalCommandOptions& options);
+
+/// rclc-world lsp-verify: the language server's rcl.runtimeVerify in this part (internal; not
+/// a subcommand of rclc).
+Subcommand addLspVerifyCommand(CLI::App& app);
 
 } // namespace rcl::rclc
