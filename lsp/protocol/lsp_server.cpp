@@ -40,7 +40,8 @@ constexpr std::chrono::microseconds kCoalesceAfter{10000};
 
 struct LspServer::Impl {
   Impl(Transport& transport, Logger& log, ServerOptions options)
-      : transport(transport), log(log), state(transport, log, std::move(options.docsUri)) {
+      : transport(transport), log(log),
+        state(transport, log, std::move(options.docsUri), std::move(options.worldPart)) {
     addTextSyncHandlers(handlers);
     addLanguageFeatureHandlers(handlers);
     addWorkspaceHandlers(handlers);

@@ -33,6 +33,9 @@ class Transport;
 struct ServerOptions {
   /// Where docs/diagnostics.md is, for codeDescription links; a setting can override it.
   std::string docsUri;
+  /// The executable rclc-world, which runs the verifier for rcl.runtimeVerify in a child
+  /// process (server/runtime_verify.h); empty: that command fails saying so.
+  std::string worldPart;
 };
 
 class LspServer final : public MessageHandler {

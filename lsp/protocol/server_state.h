@@ -58,8 +58,9 @@ struct BackgroundWork {
 };
 
 struct ServerState {
-  ServerState(Transport& transport, Logger& log, std::string defaultDocsUri)
-      : transport(transport), log(log), worlds(log), defaultDocsUri(std::move(defaultDocsUri)) {}
+  ServerState(Transport& transport, Logger& log, std::string defaultDocsUri, std::string worldPart)
+      : transport(transport), log(log), worlds(log), defaultDocsUri(std::move(defaultDocsUri)),
+        worldPart(std::move(worldPart)) {}
 
   Transport& transport;
   Logger& log;
@@ -69,6 +70,8 @@ struct ServerState {
   DocumentStore documents;
   WorldObjects worlds;
   std::string defaultDocsUri;
+  /// rclc-world, for rcl.runtimeVerify (ServerOptions::worldPart).
+  std::string worldPart;
   /// Documents changed since their diagnostics were last published.
   std::set<std::string> unpublished;
   /// The last semantic tokens sent per document, for semanticTokens/full/delta.

@@ -152,10 +152,12 @@ Json executeCommand(ServerState& state, const Json& params) {
       std::optional<std::vector<Diagnostic>> runtime;
     };
     auto owned = std::make_shared<Owned>(Owned{snapshot, state.settings, std::move(strings), {}});
+    // A copy too: the part's path is the state's.
+    std::string worldPart = state.worldPart;
     BackgroundWork background;
-    background.work = [owned, command](std::stop_token stop) {
-      CommandOutput output =
-          command->run(CommandContext{*owned->snapshot, owned->settings, owned->arguments, stop});
+    background.work = [owned, command, worldPart](std::stop_token stop) {
+      CommandOutput output = command->run(
+          CommandContext{*owned->snapshot, owned->settings, owned->arguments, stop, worldPart});
       owned->runtime = std::move(output.runtimeDiagnostics);
       return resultOf(output);
     };
@@ -169,7 +171,8 @@ Json executeCommand(ServerState& state, const Json& params) {
 
   CommandOutput output;
   try {
-    output = command->run(CommandContext{*snapshot, state.settings, std::move(strings), {}});
+    output = command->run(
+        CommandContext{*snapshot, state.settings, std::move(strings), {}, state.worldPart});
   } catch (...) {
     endProgress(state);
     throw;

@@ -1,15 +1,43 @@
 #include "server/runtime_verify.h"
 
-#include "api/verification_json.h"
-#include "api/verify.h"
-#include "picture/picture.h"
-#include "picture/picture_input.h"
+#include "diagnostics/read_json.h"
+#include "server/child_process.h"
 #include "server/uri.h"
 #include "server/world_objects.h"
-#include "world/load_error.h"
-#include "world/world_loader.h"
 
 namespace rcl::lsp {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+/// The last line of what the part wrote to standard error (its one-line problem), trimmed.
+std::string problemOf(const std::string& err) {
+  std::string text = err;
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' ')) {
+    text.pop_back();
+  }
+  const size_t newline = text.rfind('\n');
+  return newline == std::string::npos ? text : text.substr(newline + 1);
+}
+
+std::vector<std::string> partCommandLine(const CommandContext& context,
+                                         const std::filesystem::path& worldFile) {
+  std::vector<std::string> argv = {context.worldPart, "lsp-verify",
+                                   "--world",         worldFile.string(),
+                                   "--name",          context.snapshot.source().path()};
+  // The profile the snapshot was compiled with (a profile that failed to load left the
+  // built-in table, which the part uses without one).
+  if (context.snapshot.commands && !context.settings.robotProfile.empty()) {
+    argv.insert(argv.end(), {"--commands", context.settings.robotProfile});
+  }
+  if (!context.settings.warnings) {
+    argv.emplace_back("--no-warnings");
+  }
+  return argv;
+}
+
+} // namespace
 
 CommandOutput runtimeVerify(const CommandContext& context) {
   const Snapshot& snapshot = context.snapshot;
@@ -24,23 +52,44 @@ CommandOutput runtimeVerify(const CommandContext& context) {
     throw CommandFailed("rcl.runtimeVerify: no world to verify against: pass its path, set "
                         "rcl.world, or put an rcl-world.yaml beside the program");
   }
-  verifier::World world;
-  try {
-    world = verifier::loadWorld(*worldFile);
-  } catch (const verifier::LoadError& e) {
-    throw CommandFailed(std::string("rcl.runtimeVerify: ") + e.what());
+  if (context.worldPart.empty()) {
+    throw CommandFailed("rcl.runtimeVerify: this rcl-lsp does not know where rclc-world, the "
+                        "part that runs the verifier, is installed");
   }
-  const Compilation& unit = snapshot.unit();
-  verifier::VerifyOptions options;
-  options.stop = context.stop;
-  const verifier::VerificationResult result = verifier::verifyCompiled(unit, world, options);
-  nlohmann::ordered_json json = verifier::verificationJson(unit, result);
-  json["world"] = worldFile->string();
-  const verifier::PictureInput picture = verifier::verificationPicture(
-      world, unit.source(), result,
-      unit.source().path() + ": " + std::string(verifier::toString(result.status)));
-  json["svg"] = verifier::renderVerificationSvg(world, world.map, picture);
-  return CommandOutput{{}, std::move(json), result.diagnostics};
+  ChildResult child;
+  try {
+    child = runChild(partCommandLine(context, *worldFile), snapshot.source().text(), context.stop);
+  } catch (const ChildNotStarted& e) {
+    throw CommandFailed(std::string("rcl.runtimeVerify: ") + e.what() +
+                        " (the runtime verifier runs there; is rcl installed completely?)");
+  }
+  if (child.stopped) {
+    throw CommandFailed("rcl.runtimeVerify: cancelled");
+  }
+  if (child.exitStatus == 2 && !problemOf(child.err).empty()) {
+    throw CommandFailed("rcl.runtimeVerify: " + problemOf(child.err)); // the world, the profile
+  }
+  Json json;
+  if (child.exitStatus == 0) {
+    json = Json::parse(child.out, nullptr, /*allow_exceptions=*/false);
+  }
+  if (child.exitStatus != 0 || !json.is_object() || !json.contains("diagnostics")) {
+    const std::string how = child.exitStatus >= 0
+                                ? "exit status " + std::to_string(child.exitStatus)
+                                : "signal " + std::to_string(child.signal);
+    const std::string problem = problemOf(child.err);
+    throw CommandFailed("rcl.runtimeVerify: " + context.worldPart + " failed (" + how + ")" +
+                        (problem.empty() ? std::string() : ": " + problem));
+  }
+  // The runtime diagnostics, as values, for the protocol layer to publish: the part's JSON
+  // holds every diagnostic of the pass, the compile ones (which the snapshot has) first.
+  std::vector<Diagnostic> runtime;
+  for (const Json& d : json["diagnostics"]) {
+    if (d.value("phase", "") == toString(Phase::Runtime)) {
+      runtime.push_back(diagnosticFromJson(snapshot.source(), d));
+    }
+  }
+  return CommandOutput{{}, std::move(json), std::move(runtime)};
 }
 
 } // namespace rcl::lsp

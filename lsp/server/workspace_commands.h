@@ -25,6 +25,9 @@ struct CommandContext {
   /// Requested when the client cancels the request ($/cancelRequest): a command that runs in
   /// the background (WorkspaceCommand::background) stops early and throws.
   std::stop_token stop;
+  /// The executable rclc-world, which runs the verifier for rcl.runtimeVerify
+  /// (runtime_verify.h); empty when the server was not told (ServerOptions::worldPart).
+  std::string worldPart;
 };
 
 struct CommandOutput {

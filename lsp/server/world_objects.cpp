@@ -1,7 +1,7 @@
 #include "server/world_objects.h"
 
 #include "transport/logger.h"
-#include "world/world_loader.h"
+#include "world/world_objects.h"
 
 #include <exception>
 #include <system_error>
@@ -47,8 +47,7 @@ std::vector<std::string> WorldObjects::objectNames(const std::string& documentPa
   }
   Entry entry{modified, {}};
   try {
-    const verifier::World world = verifier::loadWorld(*file);
-    for (const verifier::WorldObject& object : world.objects) {
+    for (const verifier::WorldObject& object : verifier::loadWorldObjects(*file)) {
       if (object.visible) {
         entry.names.push_back(object.name);
       }

@@ -1,8 +1,11 @@
 #pragma once
 // The objects of the world a document runs in, for completing object names inside "...".
 // The world is the rcl.world setting, or else the first rcl-world.yaml found in the document's
-// folder or above it. Loaded with the verifier's loader and cached until the file changes;
-// a world that fails to load is logged once per change and offers no names.
+// folder or above it. Only the file's object list is read (verifier::loadWorldObjects: the same
+// checks as the verifier's loader, but no map, URDF or OctoMap is opened, so rcl-lsp does not
+// link the libraries that load them); it is cached until the file changes. A world file whose
+// object list is wrong is logged once per change and offers no names; one whose map or robot
+// is wrong still offers its objects (rcl.runtimeVerify reports that problem).
 
 #include "server/settings.h"
 

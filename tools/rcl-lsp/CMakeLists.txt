@@ -15,6 +15,11 @@ install(FILES ${PROJECT_SOURCE_DIR}/docs/diagnostics.md DESTINATION ${CMAKE_INST
 add_executable(rcl-lsp main.cpp)
 target_link_libraries(rcl-lsp PRIVATE rcl_lsp_protocol rcl_cli)
 target_compile_definitions(rcl-lsp PRIVATE RCL_DIAGNOSTICS_DOCS_URI="${RCL_DIAGNOSTICS_DOCS_URI}"
-                                           RCL_DOCS_FROM_BIN="${RCL_DOCS_FROM_BIN}")
+                                           RCL_DOCS_FROM_BIN="${RCL_DOCS_FROM_BIN}"
+                                           RCL_PARTS_FROM_BIN="${RCL_PARTS_FROM_BIN}")
 set_target_properties(rcl-lsp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${RCL_BUILD_BINDIR})
 install(TARGETS rcl-lsp RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# rcl.runtimeVerify runs the verifier in rclc's part rclc-world (server/runtime_verify.h), found
+# in ${RCL_BUILD_PARTSDIR} beside the build's bin as in the install (libexec/rcl): whoever
+# builds the server (the editor tests, the LSP client test) gets it.
+add_dependencies(rcl-lsp rclc-world)

@@ -14,11 +14,32 @@
 #include <string>
 #include <system_error>
 
-#if !defined(RCL_DIAGNOSTICS_DOCS_URI) || !defined(RCL_DOCS_FROM_BIN)
-#error "RCL_DIAGNOSTICS_DOCS_URI and RCL_DOCS_FROM_BIN are defined by tools/rcl-lsp/CMakeLists.txt"
+// RCL_DIAGNOSTICS_DOCS_URI, RCL_DOCS_FROM_BIN and RCL_PARTS_FROM_BIN come from CMake.
+#if !defined(RCL_DIAGNOSTICS_DOCS_URI) || !defined(RCL_DOCS_FROM_BIN) ||                           \
+    !defined(RCL_PARTS_FROM_BIN)
+#error "tools/rcl-lsp/CMakeLists.txt defines the install layout's paths"
 #endif
 
 namespace {
+
+/// The directory of this executable (/proc/self/exe), or empty when it cannot be read.
+std::filesystem::path selfDirectory() {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::filesystem::path() : self.parent_path();
+}
+
+/// rclc-world, which runs rcl.runtimeVerify's verification (server/runtime_verify.h): rclc's
+/// part, found the way rclc finds it (tools/rclc/part.h), in the install layout's libexec/rcl
+/// relative to this executable's bin (the build tree is laid out alike). Whether it is there is
+/// checked when it is needed, and the command's error says where it was looked for.
+std::string defaultWorldPart() {
+  const std::filesystem::path bin = selfDirectory();
+  if (bin.empty()) {
+    return {};
+  }
+  return (bin / RCL_PARTS_FROM_BIN / "rclc-world").lexically_normal().string();
+}
 
 /// Where diagnostics' codes link to: RCL_DIAGNOSTICS_DOCS_URI when the build names a place, else
 /// docs/diagnostics.md where the install (or the build tree, laid out alike) put it beside this
@@ -27,13 +48,13 @@ std::string defaultDocsUri() {
   if (const std::string configured = RCL_DIAGNOSTICS_DOCS_URI; !configured.empty()) {
     return configured;
   }
-  std::error_code error;
-  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (error) {
+  const std::filesystem::path bin = selfDirectory();
+  if (bin.empty()) {
     return {};
   }
+  std::error_code error;
   const std::filesystem::path page =
-      (self.parent_path() / RCL_DOCS_FROM_BIN / "diagnostics.md").lexically_normal();
+      (bin / RCL_DOCS_FROM_BIN / "diagnostics.md").lexically_normal();
   if (!std::filesystem::is_regular_file(page, error)) {
     return {};
   }
@@ -81,5 +102,6 @@ int main(int argc, char** argv) {
   StreamTransport transport(in, out, log, transportOptions);
   ServerOptions options;
   options.docsUri = defaultDocsUri();
+  options.worldPart = defaultWorldPart();
   return runServer(transport, log, options);
 }

@@ -3,8 +3,16 @@
 // every request still gets exactly one reply, checked against the LSP 3.17 meta model. The
 // server runs in-process over string streams (server_harness.h); the verification is real, on
 // the example world, and long by construction (thousands of planned gotos).
+#include "analysis/snapshot.h"
+#include "api/verification_json.h"
+#include "api/verify.h"
 #include "lsp_metamodel/meta_model.h"
+#include "picture/picture.h"
+#include "picture/picture_input.h"
+#include "protocol/conversions.h"
+#include "server/uri.h"
 #include "server_harness.h"
+#include "world/world_loader.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -34,9 +42,9 @@ std::vector<json> opened(const std::string& program) {
                 {{"uri", kSlowUri}, {"languageId", "rcl"}, {"version", 1}, {"text", program}}}})};
 }
 
-json runtimeVerify(int id) {
+json runtimeVerify(int id, const std::string& world = RCL_EXAMPLE_WORLD) {
   return request(id, "workspace/executeCommand",
-                 {{"command", "rcl.runtimeVerify"}, {"arguments", {kSlowUri, RCL_EXAMPLE_WORLD}}});
+                 {{"command", "rcl.runtimeVerify"}, {"arguments", {kSlowUri, world}}});
 }
 
 json hover(int id) {
@@ -47,14 +55,16 @@ json hover(int id) {
 
 /// Runs the conversation; checks every server message against the meta model and that every
 /// request was answered (responseTo fails on a second answer).
-testing::ServerRun converseThenExit(std::vector<json> messages) {
+testing::ServerRun converseThenExit(std::vector<json> messages,
+                                    ServerOptions options = testing::testServerOptions()) {
   messages.push_back(request(99, "shutdown", nullptr));
   messages.push_back(notification("exit", nullptr));
   std::string text;
   for (const json& m : messages) {
     text += m.dump() + "\n---\n";
   }
-  testing::ServerRun run = testing::runServerOn(text, InputStyle::Delimited);
+  testing::ServerRun run =
+      testing::runServerOn(text, InputStyle::Delimited, {}, std::move(options));
   ConversationChecker checker(MetaModel::lsp317());
   for (const json& m : messages) {
     checker.clientSent(m);
@@ -133,6 +143,83 @@ TEST(Background, TheRuntimeDiagnosticsOfAVerificationArePublished) {
     }
   }
   EXPECT_TRUE(published) << "R001 is published before the reply, beside the compile diagnostics";
+}
+
+// The verifier runs in rclc-world (lsp/server/runtime_verify.h); its failures are the
+// command's, in words that name what is wrong.
+TEST(Background, AMissingVerifierPartIsNamedInTheError) {
+  std::vector<json> messages = opened("slam;\n");
+  messages.push_back(runtimeVerify(2));
+  ServerOptions options = testing::testServerOptions();
+  options.worldPart = "/nonexistent/libexec/rcl/rclc-world";
+  const auto run = converseThenExit(messages, options);
+  const json* failed = responseTo(run, 2);
+  ASSERT_NE(failed, nullptr);
+  ASSERT_TRUE(failed->contains("error")) << failed->dump();
+  EXPECT_EQ((*failed)["error"]["code"], -32803); // RequestFailed
+  const std::string message = (*failed)["error"]["message"];
+  EXPECT_THAT(message, ::testing::HasSubstr("cannot run /nonexistent/libexec/rcl/rclc-world: No "
+                                            "such file or directory"));
+  EXPECT_THAT(message, ::testing::HasSubstr("is rcl installed completely?"));
+}
+
+TEST(Background, AWorldFileThatDoesNotLoadIsNamedInTheError) {
+  std::vector<json> messages = opened("slam;\n");
+  messages.push_back(runtimeVerify(2, "/tmp/background/no-such-world.yaml"));
+  messages.push_back(hover(3));
+  const auto run = converseThenExit(messages);
+  const json* failed = responseTo(run, 2);
+  ASSERT_NE(failed, nullptr);
+  ASSERT_TRUE(failed->contains("error")) << failed->dump();
+  const std::string message = (*failed)["error"]["message"];
+  EXPECT_THAT(message, ::testing::StartsWith("rcl.runtimeVerify: "));
+  EXPECT_THAT(message, ::testing::HasSubstr("/tmp/background/no-such-world.yaml"));
+  EXPECT_TRUE((*responseTo(run, 3)).contains("result"));
+}
+
+// What the editor is shown is what the verifier API gives in-process (as rcl-lsp did before the
+// verifier moved to rclc-world): the reply is its verification JSON plus "world" and "svg", and
+// the published diagnostics are the compile ones and the pass's runtime ones, field for field.
+TEST(Background, TheReplyAndThePublishedDiagnosticsAreTheVerifierApis) {
+  const verifier::World world = verifier::loadWorld(RCL_EXAMPLE_WORLD);
+  for (const std::string program :
+       {"slam;\nturnright 90;\nforward 3;\n",        // R001, with its hint
+        "slam;\ngoto 2.5, 1.2, 0;\nsay \"done\";\n", // complete, a clearance
+        "slam;\nx = 1;\ngrasp \"remote\";\n",        // a warning, and an object not detected
+        "slam;\ngoto 1, 4;\n"}) {                    // a compile error: not verified
+    SCOPED_TRACE(program);
+    std::vector<json> messages = opened(program);
+    messages.push_back(runtimeVerify(2));
+    const auto run = converseThenExit(messages);
+    const json* verified = responseTo(run, 2);
+    ASSERT_NE(verified, nullptr);
+    ASSERT_TRUE(verified->contains("result")) << verified->dump();
+
+    const auto snapshot =
+        buildSnapshot(kSlowUri, pathFromUri(kSlowUri).value_or(kSlowUri), 1, program, nullptr, true);
+    const Compilation& unit = snapshot->unit();
+    const verifier::VerificationResult result = verifier::verifyCompiled(unit, world);
+    nlohmann::ordered_json expected = verifier::verificationJson(unit, result);
+    expected["world"] = RCL_EXAMPLE_WORLD;
+    expected["svg"] = verifier::renderVerificationSvg(
+        world, world.map,
+        verifier::verificationPicture(world, unit.source(), result,
+                                      unit.source().path() + ": " +
+                                          std::string(verifier::toString(result.status))));
+    EXPECT_EQ((*verified)["result"], json::parse(expected.dump()));
+
+    const json published = diagnosticsJson(*snapshot, PositionEncoding::Utf16,
+                                           "file:///docs/diagnostics.md", &result.diagnostics);
+    const json* last = nullptr;
+    for (size_t i = 0; i < positionOf(run, 2); ++i) {
+      const json& m = run.messages[i];
+      if (m.value("method", "") == "textDocument/publishDiagnostics") {
+        last = &m;
+      }
+    }
+    ASSERT_NE(last, nullptr);
+    EXPECT_EQ((*last)["params"]["diagnostics"], published);
+  }
 }
 
 } // namespace

@@ -39,7 +39,18 @@ inline std::vector<nlohmann::json> parseFrames(const std::string& out) {
   return messages;
 }
 
-inline ServerRun runServerOn(const std::string& input, InputStyle style, ReaderLimits limits = {}) {
+/// The options the tests run the server with: rcl.runtimeVerify runs the built rclc-world
+/// (RCL_WORLD_PART, set by the tests' CMakeLists.txt) when the test binary knows it.
+inline ServerOptions testServerOptions() {
+  ServerOptions options{"file:///docs/diagnostics.md", {}};
+#ifdef RCL_WORLD_PART
+  options.worldPart = RCL_WORLD_PART;
+#endif
+  return options;
+}
+
+inline ServerRun runServerOn(const std::string& input, InputStyle style, ReaderLimits limits = {},
+                             ServerOptions serverOptions = testServerOptions()) {
   std::istringstream in(input);
   std::ostringstream out;
   std::ostringstream logText;
@@ -50,7 +61,7 @@ inline ServerRun runServerOn(const std::string& input, InputStyle style, ReaderL
     options.inputStyle = style;
     options.limits = limits;
     StreamTransport transport(in, out, log, options);
-    run.exitStatus = runServer(transport, log, ServerOptions{"file:///docs/diagnostics.md"});
+    run.exitStatus = runServer(transport, log, std::move(serverOptions));
   }
   run.messages = parseFrames(out.str());
   run.log = logText.str();
