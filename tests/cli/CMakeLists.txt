@@ -15,7 +15,7 @@ add_test(NAME rclc_verify_cli COMMAND ${RCL_CLI_PYTHON} ${CMAKE_CURRENT_SOURCE_D
 add_test(NAME rclc_startup_libraries
          COMMAND ${RCL_CLI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/startup_libraries.py
                  $<TARGET_FILE:rclc> $<TARGET_FILE:rclc-world> $<TARGET_FILE:rclc-repair>
-                 ${PROJECT_SOURCE_DIR})
+                 ${PROJECT_SOURCE_DIR} $<TARGET_FILE:rcl-lsp>)
 # rclc eval over two model folders on the example world: the table, --shard/--merge, --jobs.
 add_test(NAME rclc_eval_cli COMMAND ${RCL_CLI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/eval_cli.py
          $<TARGET_FILE:rclc> ${PROJECT_SOURCE_DIR})

@@ -2,7 +2,9 @@
 """The installed layout works: `cmake --install` into a temporary prefix puts rclc, rcl-lsp and
 rcl-mcp in BINDIR and rclc's parts in PARTSDIR, and the installed rclc runs every subcommand,
 the verifier's ones through its parts, from there alone (the build tree moved away cannot be
-what it finds). Run: install_layout.py CMAKE BUILD_DIR SOURCE_DIR BINDIR PARTSDIR"""
+what it finds). The installed rcl-lsp runs rcl.runtimeVerify through the installed rclc-world
+too (lsp/server/runtime_verify.h), and says so when that part is missing.
+Run: install_layout.py CMAKE BUILD_DIR SOURCE_DIR BINDIR PARTSDIR"""
 import json
 import os
 import subprocess
@@ -17,6 +19,41 @@ def expect(ok, what, run=None):
         detail = "" if run is None else (f"\n  exit {run.returncode}\n  stdout: {run.stdout[:400]!r}"
                                          f"\n  stderr: {run.stderr[:400]!r}")
         FAILURES.append(what + detail)
+
+
+def frame(message):
+    body = json.dumps(message).encode()
+    return b"Content-Length: %d\r\n\r\n%s" % (len(body), body)
+
+
+def replies(out):
+    """The JSON bodies of rcl-lsp's Content-Length frames."""
+    messages = []
+    while out:
+        header, _, rest = out.partition(b"\r\n\r\n")
+        length = int(header.split(b":")[1])
+        messages.append(json.loads(rest[:length]))
+        out = rest[length:]
+    return messages
+
+
+def runtime_verify(lsp, program, world):
+    """The reply to rcl.runtimeVerify of `program` (its text) against `world`, and the run."""
+    uri = "file:///tmp/install-layout/v.rcl"
+    session = b"".join(frame(m) for m in (
+        {"jsonrpc": "2.0", "id": 1, "method": "initialize",
+         "params": {"processId": None, "rootUri": None, "capabilities": {}}},
+        {"jsonrpc": "2.0", "method": "initialized", "params": {}},
+        {"jsonrpc": "2.0", "method": "textDocument/didOpen",
+         "params": {"textDocument": {"uri": uri, "languageId": "rcl", "version": 1,
+                                     "text": program}}},
+        {"jsonrpc": "2.0", "id": 2, "method": "workspace/executeCommand",
+         "params": {"command": "rcl.runtimeVerify", "arguments": [uri, world]}},
+        {"jsonrpc": "2.0", "id": 3, "method": "shutdown"},
+        {"jsonrpc": "2.0", "method": "exit"}))
+    p = subprocess.run([lsp], input=session, capture_output=True, timeout=240)
+    reply = next((m for m in replies(p.stdout) if m.get("id") == 2), {})
+    return reply, p
 
 
 def main():
@@ -47,9 +84,23 @@ def main():
         r = run("repair", "--help")
         expect(r.returncode == 0 and "--endpoint" in r.stdout, "repair --help", r)
 
+        lsp = os.path.join(prefix, bindir, "rcl-lsp")
+        with open(fetch, encoding="utf-8") as f:
+            program = f.read()
+        reply, p = runtime_verify(lsp, program, world)
+        expect(p.returncode == 0 and reply.get("result", {}).get("status") == "suspended"
+               and reply["result"].get("world") == world and "<svg" in reply["result"].get("svg", ""),
+               f"the installed rcl-lsp's rcl.runtimeVerify runs the installed rclc-world: "
+               f"{json.dumps(reply)[:300]}")
+
         # A part that is missing is a clear error, not a crash or a silent fallback.
         part = os.path.join(prefix, partsdir, "rclc-world")
         os.rename(part, part + ".away")
+        reply, p = runtime_verify(lsp, program, world)
+        message = reply.get("error", {}).get("message", "")
+        expect(p.returncode == 0 and f"cannot run {part}" in message
+               and "installed completely" in message,
+               f"rcl-lsp without its part: rcl.runtimeVerify names it: {json.dumps(reply)[:300]}")
         r = run("verify", fetch, "--world", world)
         expect(r.returncode == 2 and "rclc-world" in r.stderr and "cannot run" in r.stderr,
                "a missing part: exit 2 naming it", r)

@@ -8,7 +8,8 @@ from that root alone
   - the installed `rclc check` reports the LLM-written example's errors (exit 1, its codes) and
     passes the corrected one (exit 0); `rclc verify` runs through the installed part;
   - the installed rcl-lsp answers an `initialize` request with its capabilities and name, links
-    its diagnostics' codes to the packaged docs/diagnostics.md, and shuts down cleanly;
+    its diagnostics' codes to the packaged docs/diagnostics.md, runs rcl.runtimeVerify through
+    the packaged rclc-world, and shuts down cleanly;
   - the installed bash completion completes subcommands, options and option values
     (the zsh one is loaded in a real zsh by zsh_completion.py, ctest install/zsh_completion);
   - every man page renders without a warning (groff via man, when installed).
@@ -141,6 +142,12 @@ def main():
                     + lsp_message({"jsonrpc": "2.0", "method": "textDocument/didOpen", "params": {
                         "textDocument": {"uri": "file:///tmp/x.rcl", "languageId": "rcl",
                                          "version": 1, "text": "forward 1\n"}}})
+                    + lsp_message({"jsonrpc": "2.0", "method": "textDocument/didOpen", "params": {
+                        "textDocument": {"uri": "file:///tmp/v.rcl", "languageId": "rcl",
+                                         "version": 1, "text": "slam;\n"}}})
+                    + lsp_message({"jsonrpc": "2.0", "id": 3, "method": "workspace/executeCommand",
+                                   "params": {"command": "rcl.runtimeVerify",
+                                              "arguments": ["file:///tmp/v.rcl", world]}})
                     + lsp_message({"jsonrpc": "2.0", "id": 2, "method": "shutdown"})
                     + lsp_message({"jsonrpc": "2.0", "method": "exit"}))
         p = subprocess.run([lsp], input=requests, capture_output=True, env=env, timeout=120)
@@ -154,6 +161,9 @@ def main():
         expect("textDocumentSync" in caps and "hoverProvider" in caps and "completionProvider" in caps,
                f"initialize answers the capabilities (sync, hover, completion): {sorted(caps)}")
         expect(any(m.get("id") == 2 and "result" in m for m in replies), "shutdown is answered")
+        verified = next((m for m in replies if m.get("id") == 3), {})
+        expect(verified.get("result", {}).get("status") == "complete",
+               f"rcl.runtimeVerify runs through /usr/libexec/rcl/rclc-world: {verified!r:.300}")
         # A diagnostic's code links to the packaged docs/diagnostics.md, not to the build's source
         # tree (which a user of the package does not have).
         published = [d for m in replies if m.get("method") == "textDocument/publishDiagnostics"
