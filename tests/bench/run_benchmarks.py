@@ -2,7 +2,7 @@
 """Runs the performance suite and prints docs/performance.md (one markdown table, goal per row).
 
     tests/bench/run_benchmarks.py [BUILD_DIR] [--anchors DIR] [--repetitions N] [--keystrokes N]
-                                  [--only REGEX] [--cpu N] [--table-only]
+                                  [--only REGEX] [--suite REGEX] [--cpu N] [--table-only]
 
 BUILD_DIR (default: build) must already hold the bench binaries and rcl-lsp; nothing is built
 here. The ANTLR4 anchor (tests/bench/anchors, built by its own build.sh into build-anchors/ at
@@ -731,6 +731,9 @@ def main():
     parser.add_argument("--keystrokes", type=int, default=200,
                         help="keystrokes per document (a quarter of them at 100k lines)")
     parser.add_argument("--only", help="run only the rows whose benchmark name or id matches")
+    parser.add_argument("--suite", help="run only the suite files whose path under tests/bench "
+                        "matches (e.g. startup), and none of the built-in rows; only what those "
+                        "suites name must be built")
     parser.add_argument("--cpu", type=int, default=0,
                         help="CPU the Google Benchmark rows are pinned to (-1: not pinned)")
     parser.add_argument("--table-only", action="store_true",
@@ -738,6 +741,9 @@ def main():
     parser.add_argument("--output", help="write the document to this file (at the end, only "
                         "when every row ran) instead of stdout, e.g. docs/performance.md")
     args = parser.parse_args()
+    if args.suite and args.output:
+        log("--suite runs part of the table: it is printed, never written over --output")
+        return 2
     build = os.path.abspath(args.build)
     global PIN_CPU
     PIN_CPU = args.cpu if args.cpu >= 0 else None
@@ -745,8 +751,9 @@ def main():
         log(f"--cpu {PIN_CPU}: this process may not run there (CPUs {sorted(os.sched_getaffinity(0))})")
         return 2
 
+    builtin = not args.suite
     missing = [p for p in (FRONTEND, MOTION, VERIFY, KEYSTROKE, SERVER, PROGRAM_WRITER)
-               if not os.access(os.path.join(build, p), os.X_OK)]
+               if builtin and not os.access(os.path.join(build, p), os.X_OK)]
     if missing:
         log(f"not built in {build}: {', '.join(missing)} (ninja -C {build} rcl-bench-frontend "
             "rcl-bench-program rcl-bench-motion rcl-bench-verify rcl-lsp rcl-lsp-keystroke-bench)")
@@ -763,18 +770,23 @@ def main():
     sections = []  # (order, rows)
     with tempfile.TemporaryDirectory(prefix="rcl-bench-") as workdir:
         context = Context(build, anchors, workdir)
-        log("front end")
-        sections.append((10, throughput_rows(os.path.join(build, FRONTEND), args.repetitions,
-                                             args.only)))
-        log("language server")
-        sections.append((40, keystroke_rows(os.path.join(build, KEYSTROKE),
-                                            os.path.join(build, SERVER), args.keystrokes,
-                                            args.only)))
-        log("motion")
-        sections.append((60, map_rows(os.path.join(build, MOTION), args.repetitions, args.only)))
-        log("verifier")
-        sections.append((70, map_rows(os.path.join(build, VERIFY), args.repetitions, args.only)))
+        if builtin:
+            log("front end")
+            sections.append((10, throughput_rows(os.path.join(build, FRONTEND),
+                                                 args.repetitions, args.only)))
+            log("language server")
+            sections.append((40, keystroke_rows(os.path.join(build, KEYSTROKE),
+                                                os.path.join(build, SERVER), args.keystrokes,
+                                                args.only)))
+            log("motion")
+            sections.append((60, map_rows(os.path.join(build, MOTION), args.repetitions,
+                                          args.only)))
+            log("verifier")
+            sections.append((70, map_rows(os.path.join(build, VERIFY), args.repetitions,
+                                          args.only)))
         for path in sorted(glob.glob(os.path.join(HERE, "**", "*.suite.json"), recursive=True)):
+            if args.suite and not re.search(args.suite, os.path.relpath(path, HERE)):
+                continue
             log(f"suite {os.path.relpath(path, SOURCE_ROOT)}")
             sections.append(suite_rows(path, context, args))
     end_load = os.getloadavg()

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Start-up of the tools as a user meets it: whole processes (issue 16).
 
-    tests/bench/startup/startup_bench.py [BUILD_DIR] [--runs N]
+    tests/bench/startup/startup_bench.py [BUILD_DIR] [--runs N] [--rows]
 
 Rows, in the columns of tests/bench/run_benchmarks.py (it can append them to its table):
 - `rclc check` of a one-line file: CPU time (user + system, from wait4) and wall time of the
@@ -17,7 +17,10 @@ reset. Below the table: how many shared objects each process maps (ldd) and what
 loader spends (LD_DEBUG=statistics).
 
 BUILD_DIR (default: build) must hold bin/rclc and bin/rcl-lsp; nothing is built here. The table
-goes to stdout, progress to stderr. Standard library only.
+goes to stdout, progress to stderr. With --rows the rows are printed instead as the JSON lines
+tests/bench/run_benchmarks.py reads (tests/bench/README.md, "rows"), each with its goal; that is
+how startup.suite.json beside this script puts them in docs/performance.md. Standard library
+only.
 """
 
 import argparse
@@ -51,8 +54,19 @@ def fmt_mb(kib):
     return f"{kib / KIB:.1f} MB" if kib else "?"
 
 
-def row(benchmark, size, time_, throughput="—", latency="—", rss="—", floor="—", met="—"):
-    return [benchmark, size, time_, throughput, latency, rss, floor, met]
+def row(benchmark, size, time_, throughput="—", latency="—", rss="—", floor="—", met="—",
+        report=None):
+    """A row of the table; `report` is the same row as run_benchmarks.py reads it (--rows)."""
+    return {"cells": [benchmark, size, time_, throughput, latency, rss, floor, met],
+            "report": report}
+
+
+def report(row_id, label, size, goals=(), **values):
+    """A row in the JSON form of run_benchmarks.py's "rows" (tests/bench/README.md)."""
+    data = {"rcl_bench_row": 1, "id": row_id, "label": label, "size": size}
+    data.update({k: v for k, v in values.items() if v is not None})
+    data["goals"] = list(goals)
+    return data
 
 
 def verdict(ok):
@@ -168,6 +182,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("build", nargs="?", default="build", help="build directory (default: build)")
     parser.add_argument("--runs", type=int, default=50, help="runs per row (default 50)")
+    parser.add_argument("--rows", action="store_true",
+                        help="print the rows as run_benchmarks.py's JSON lines, not a table")
     args = parser.parse_args()
     rclc = os.path.join(args.build, "bin", "rclc")
     server = os.path.join(args.build, "bin", "rcl-lsp")
@@ -187,48 +203,84 @@ def main():
 
         log("rclc check")
         check = [run_once([rclc, "check", one_line]) for _ in range(args.runs)]
+        objects, cycles, relocations = loader_statistics([rclc, "check", one_line])
+        loader = f"{objects} shared objects, {cycles / 1e6:.1f} M cycles in the dynamic loader"
+        notes.append(f"`rclc check`: {objects} shared objects (ldd), {cycles / 1e6:.1f} M cycles "
+                     f"in the dynamic loader, {relocations} relocations (LD_DEBUG=statistics).")
+        label = "`rclc check FILE` of a one-line file, whole process"
         if any(status != 0 for status, *_ in check):
-            rows.append(row("`rclc check` one-line file", "1 line", "—", met="error: exit status"))
+            rows.append(row(label, "1 line", "—", met="error: exit status",
+                            report=report("startup/rclc-check", label, "1 line",
+                                          error="rclc check exited non-zero")))
         else:
             cpu = statistics.median(c for _, c, _, _ in check)
             walls = [w for _, _, w, _ in check]
+            peak = peak_kib([rclc, "check", one_line])
             rows.append(row("`rclc check`, whole process (CPU)", "1 line", fmt_ms(cpu),
                             latency=f"{fmt_ms(percentile(walls, 50))} / "
                                     f"{fmt_ms(percentile(walls, 99))} wall",
-                            rss=fmt_mb(peak_kib([rclc, "check", one_line])),
+                            rss=fmt_mb(peak),
                             floor=f"≤ {CHECK_FLOOR_MS:.0f} ms CPU",
-                            met=verdict(cpu <= CHECK_FLOOR_MS)))
-        objects, cycles, relocations = loader_statistics([rclc, "check", one_line])
-        notes.append(f"`rclc check`: {objects} shared objects (ldd), {cycles / 1e6:.1f} M cycles "
-                     f"in the dynamic loader, {relocations} relocations (LD_DEBUG=statistics).")
+                            met=verdict(cpu <= CHECK_FLOOR_MS),
+                            report=report(
+                                "startup/rclc-check", label, "1 line (`slam;`)",
+                                # 1.5x the ANTLR4 anchor's whole process (about 8 ms
+                                # here), as a number so the row is judged without the anchor.
+                                [{"metric": "cpu_ms", "at_most": CHECK_FLOOR_MS, "why": "#16"}],
+                                cpu_ms=cpu, peak_rss_kb=peak or None,
+                                time=f"{fmt_ms(cpu)} ({fmt_ms(percentile(walls, 50))} wall)",
+                                throughput=loader)))
 
         log("rcl-lsp initialize")
         runs = [lsp_initialize_once(server) for _ in range(args.runs)]
         walls = [w for _, w, _ in runs]
         wall = statistics.median(walls)
-        rows.append(row("`rcl-lsp` start to `initialize` reply (wall)", "—",
-                        fmt_ms(statistics.median(c for c, _, _ in runs)) + " CPU",
-                        latency=f"{fmt_ms(percentile(walls, 50))} / {fmt_ms(percentile(walls, 99))}",
-                        rss=fmt_mb(peak_kib([server], lsp_session())),
-                        floor=f"< {INITIALIZE_FLOOR_MS:.0f} ms", met=verdict(wall < INITIALIZE_FLOOR_MS)))
+        cpu = statistics.median(c for c, _, _ in runs)
+        peak = peak_kib([server], lsp_session())
         objects, cycles, relocations = loader_statistics([server, "--version"])
         notes.append(f"`rcl-lsp`: {objects} shared objects, {cycles / 1e6:.1f} M cycles in the "
                      f"dynamic loader, {relocations} relocations.")
+        label = "`rcl-lsp` start → `initialize` reply, over pipes (wall)"
+        rows.append(row("`rcl-lsp` start to `initialize` reply (wall)", "—", fmt_ms(cpu) + " CPU",
+                        latency=f"{fmt_ms(percentile(walls, 50))} / {fmt_ms(percentile(walls, 99))}",
+                        rss=fmt_mb(peak),
+                        floor=f"< {INITIALIZE_FLOOR_MS:.0f} ms", met=verdict(wall < INITIALIZE_FLOOR_MS),
+                        report=report(
+                            "startup/rcl-lsp-initialize", label, "—",
+                            [{"metric": "p50_ms", "at_most": INITIALIZE_FLOOR_MS, "why": "#16"}],
+                            p50_ms=percentile(walls, 50), p99_ms=percentile(walls, 99),
+                            peak_rss_kb=peak or None,
+                            time=f"{fmt_ms(cpu)} CPU (the whole server process)",
+                            throughput=f"{objects} shared objects, {cycles / 1e6:.1f} M cycles in "
+                                       f"the dynamic loader")))
 
         log("rclc verify")
         verify = [run_once([rclc, "verify", one_line, "--world", world])
                   for _ in range(max(5, args.runs // 5))]
+        label = "`rclc verify` of a one-line file on the example world (rclc → rclc-world)"
         if any(status != 0 for status, *_ in verify):
             rows.append(row("`rclc verify` on the example world", "1 line", "—",
-                            met="error: exit status"))
+                            met="error: exit status",
+                            report=report("startup/rclc-verify", label, "1 line",
+                                          error="rclc verify exited non-zero")))
         else:
             walls = [w for _, _, w, _ in verify]
+            cpu = statistics.median(c for _, c, _, _ in verify)
+            peak = peak_kib([rclc, "verify", one_line, "--world", world])
             rows.append(row("`rclc verify` on the example world (rclc → rclc-world, CPU)",
-                            "1 line", fmt_ms(statistics.median(c for _, c, _, _ in verify)),
+                            "1 line", fmt_ms(cpu),
                             latency=f"{fmt_ms(percentile(walls, 50))} / "
                                     f"{fmt_ms(percentile(walls, 99))} wall",
-                            rss=fmt_mb(peak_kib([rclc, "verify", one_line, "--world", world]))))
+                            rss=fmt_mb(peak),
+                            report=report("startup/rclc-verify", label, "1 line (`slam;`)",
+                                          cpu_ms=cpu, peak_rss_kb=peak or None,
+                                          time=f"{fmt_ms(cpu)} ({fmt_ms(percentile(walls, 50))} "
+                                               f"wall)")))
 
+    if args.rows:
+        for r in rows:
+            print(json.dumps(r["report"], ensure_ascii=False))
+        return 1 if any(r["cells"][7].startswith("error") for r in rows) else 0
     load = os.getloadavg()
     print(f"Start-up, {args.runs} runs per row, load average {load[0]:.2f}")
     print()
@@ -236,11 +288,11 @@ def main():
           "met |")
     print("|---|---|---|---|---|---|---|---|")
     for r in rows:
-        print("| " + " | ".join(r) + " |")
+        print("| " + " | ".join(r["cells"]) + " |")
     print()
     for note in notes:
         print(note)
-    return 1 if any(r[7].startswith("error") for r in rows) else 0
+    return 1 if any(r["cells"][7].startswith("error") for r in rows) else 0
 
 
 if __name__ == "__main__":
