@@ -79,6 +79,7 @@ add_library(rcl_sema STATIC
   sema/commands.cpp
   sema/expressions.cpp
   sema/fixes.cpp
+  sema/incremental.cpp
   sema/flow_state.cpp
   sema/nesting.cpp
   sema/operators.cpp

@@ -227,9 +227,11 @@ private:
   size_t hookFiredAt_ = kNone; // where statementStart() last took a name as something else
   bool guardFired_ = false;
   size_t reused_ = 0;
+  std::vector<std::pair<const Node*, const Node*>> copied_;
 
 public:
   size_t reused() const { return reused_; }
+  std::vector<std::pair<const Node*, const Node*>> takeCopied() { return std::move(copied_); }
 };
 
 Node* Parser::run() {
@@ -872,6 +874,7 @@ void Parser::adoptStatement(const ReusableStatement& old, int64_t shift) {
     ParseValue value{nullptr, 0};
     if (v.node != nullptr) {
       value.node = copyTree(v.node, shift);
+      copied_.emplace_back(value.node, v.node);
     } else {
       value.token = movedToken(v.token);
     }
@@ -957,6 +960,7 @@ ParseResult parse(const SourceText& source, const CommandTable& commands,
   result.tree.setRoot(parser.run());
   result.omittedErrors = parser.omitted();
   result.reusedStatements = parser.reused();
+  result.copied = parser.takeCopied();
   sortDiagnostics(result.diagnostics);
   return result;
 }

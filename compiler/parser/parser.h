@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace rcl {
@@ -52,6 +53,11 @@ struct ParseResult {
   std::vector<ReusableValue> reusableValues;
   /// How many of them this parse copied from the previous one instead of parsing.
   size_t reusedStatements = 0;
+  /// The nodes this parse copied from the previous one, each with the node it copies, in source
+  /// order: what the incremental analysis reuses (sema/analyzer.h, PreviousAnalysis). The second
+  /// nodes are the previous parse's, valid only while it lives: Compilation clears this list
+  /// once its analysis has read it.
+  std::vector<std::pair<const Node*, const Node*>> copied;
 };
 
 /// The parse of the text before an edit, for an incremental parse. `text` is the text it was

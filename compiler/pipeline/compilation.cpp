@@ -4,13 +4,27 @@ namespace rcl {
 
 namespace {
 
+bool reusable(const Compilation* previous, const CommandTable& commands) {
+  return previous != nullptr && &previous->commands() == &commands;
+}
+
 ParseResult parseAfter(const SourceText& source, const CommandTable& commands,
                        const Compilation* previous) {
-  if (previous == nullptr || &previous->commands() != &commands) {
+  if (!reusable(previous, commands)) {
     return parse(source, commands);
   }
   const PreviousParse before{previous->parse(), previous->source().text()};
   return parse(source, commands, &before);
+}
+
+SemanticModel analyseAfter(const SourceText& source, const ParseResult& parsed,
+                           const CommandTable& commands, bool warnings,
+                           const Compilation* previous) {
+  if (!reusable(previous, commands)) {
+    return analyse(source, parsed, commands, warnings);
+  }
+  const PreviousAnalysis before{previous->semantics(), previous->source()};
+  return analyse(source, parsed, commands, warnings, &before);
 }
 
 } // namespace
@@ -22,7 +36,10 @@ Compilation::Compilation(SourceText source, CompileOptions options, const Compil
     : source_(std::move(source)),
       commands_(options.commands ? options.commands : &CommandTable::builtin()),
       parse_(parseAfter(source_, *commands_, previous)),
-      semantics_(analyse(source_, parse_, *commands_, options.warnings)) {
+      semantics_(analyseAfter(source_, parse_, *commands_, options.warnings, previous)) {
+  // The previous parse's nodes it names do not outlive `previous`.
+  parse_.copied.clear();
+  parse_.copied.shrink_to_fit();
   // Every phase runs on every program (spec section 6); each skips what an earlier phase
   // already reported.
   DiagnosticCap cap(options.maxDiagnostics);

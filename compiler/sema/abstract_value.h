@@ -55,6 +55,7 @@ public:
   /// The kept text, or nothing once the string budget is spent.
   std::optional<std::string_view> keep(std::string text) {
     if (text.size() > kMaxConstantStoreBytes - stringBytes_) {
+      refused_ = true;
       return std::nullopt;
     }
     stringBytes_ += text.size();
@@ -64,9 +65,23 @@ public:
     return tuples_.emplace_back(std::move(elements));
   }
 
+  /// The string bytes kept so far, and whether a string was ever refused.
+  size_t stringBytes() const { return stringBytes_; }
+  bool refused() const { return refused_; }
+  /// Counts `bytes` as kept (what a statement reused from the previous analysis kept there);
+  /// false when that overspends the budget.
+  bool charge(size_t bytes) {
+    if (bytes > kMaxConstantStoreBytes - stringBytes_) {
+      return false;
+    }
+    stringBytes_ += bytes;
+    return true;
+  }
+
 private:
   std::deque<std::string> strings_;
   size_t stringBytes_ = 0;
+  bool refused_ = false;
   std::deque<std::vector<std::optional<double>>> tuples_;
 };
 

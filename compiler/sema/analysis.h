@@ -9,6 +9,8 @@
 //   operators.cpp    unary and binary operators and indexing: result type and errors; the
 //                    constant from values/python_ops.h, the model the verifier uses too
 //   analyzer.cpp     the run: the names of the program, the walk, the warnings at the end
+//   incremental.cpp  the top-level walk: checkpoints at statement boundaries, and reusing the
+//                    previous version's for the statements an edit did not touch
 
 #include "sema/abstract_value.h"
 #include "sema/analyzer.h"
@@ -24,6 +26,11 @@
 
 namespace rcl::sema {
 
+struct Checkpoints;
+struct StatementCheckpoint;
+class StringPool;
+struct EditMap;
+
 /// No byte offset, no argument index.
 inline constexpr uint32_t kNone = UINT32_MAX;
 
@@ -36,7 +43,9 @@ struct VarState {
 };
 
 /// A path on which a command does not run: what a prerequisite message names ("it does not
-/// run in the 'else' branch on line 5").
+/// run in the 'else' branch on line 5"). It holds byte offsets, not nodes: the state at a
+/// top-level statement boundary holds no pointer into the tree, so the next version of the
+/// document can compare its state with this one's and carry it on (sema/checkpoints.h).
 struct MissingPath {
   enum class Kind : uint8_t {
     None,
@@ -46,10 +55,18 @@ struct MissingPath {
     FirstRun, // `at` is a loop; inside its body, on the first run, before the command
     Break,    // `at` is a break that leaves its loop before the command runs
   };
-  const Node* at = nullptr;
-  const Node* loop = nullptr; // Break: the loop it leaves
+  uint32_t at = kNone;    // the first byte of the if, loop or break; kNone: none
+  uint32_t loop = kNone;  // Break: the first byte of the loop it leaves
+  uint32_t place = kNone; // the byte whose line the message names
   uint32_t arm = 0;
   Kind kind = Kind::None;
+  bool isFor = false;          // ZeroRuns, FirstRun: the loop is a for (else a while)
+  bool isElse = false;         // Arm: the arm is the else branch
+  bool manyConditions = false; // NoArm: the if has elif branches too
+
+  /// The path `kind` at the statement `s` (arm `arm` of an if; `loop`, the loop a break leaves).
+  static MissingPath of(const Node* s, Kind kind, uint32_t arm = 0, const Node* loop = nullptr);
+  friend bool operator==(const MissingPath&, const MissingPath&) = default;
 };
 
 /// What ran on every path (must) and on some path (may), per command index, and for each
@@ -89,8 +106,14 @@ public:
   Analyzer(const SourceText& source, const CommandTable& commands, bool warnings)
       : source_(source), commands_(commands), warnings_(warnings) {}
 
-  /// `parsed`, when given, has the tokens and the earlier phases' diagnostics.
-  SemanticModel run(const Node* program, const ParseResult* parsed = nullptr);
+  /// `parsed`, when given, has the tokens and the earlier phases' diagnostics; `previous`, when
+  /// given, is the analysis of the text before an edit (analyzer.h, PreviousAnalysis), whose
+  /// parse `parsed` was given.
+  SemanticModel run(const Node* program, const ParseResult* parsed = nullptr,
+                    const PreviousAnalysis* previous = nullptr);
+  /// True when a reused statement would have overspent a budget the previous run did not: the
+  /// result is not to be used, and the analysis is run again without the previous one.
+  bool abandoned() const { return abandoned_; }
   /// What the analysis knows of `name` where the program ends, after run(): its value when it
   /// is assigned on every path there, else nullptr. For tests that hold the constant folding
   /// to the generated Python (tests/unit/verifier_python_parity).
@@ -115,6 +138,41 @@ private:
   /// Adds the names on the lines of lexical and syntax errors to readAnywhere_, including the
   /// `{name}`s of an f-string: the tree may have lost them, the tokens have not.
   void readNamesOnErrorLines(const ParseResult& parsed);
+
+  // --- the top level and its checkpoints (incremental.cpp) ---------------------------------
+  /// The program's statements, as block() at depth 0, keeping a checkpoint after each and
+  /// reusing `previous`'s where the state and the statement are the same.
+  void topLevel(const Node* program, const ParseResult* parsed, const PreviousAnalysis* previous);
+  /// Analyses one top-level statement (`reportedHere`: an M102 was reported for the dead run).
+  void freshStatement(const Node* s, bool& reportedHere);
+  /// Takes over statement `k` of `old`, moved by `edit`; false (nothing changed) when one of
+  /// its positions is inside the edit.
+  bool replayStatement(const Checkpoints& old, size_t k, const EditMap& edit, bool& reportedHere);
+  void beginCheckpoint();
+  void endCheckpoint(TextRange range, bool reportedHere);
+  /// The variable of this analysis for variable `var` of `old`, created on first use.
+  uint32_t mappedVar(const Checkpoints& old, uint32_t var);
+  /// `var` is used by the statement being analysed: the first time, in its touched list.
+  void touch(uint32_t var);
+  /// A top-level statement sets `var` to `state`: kept in its checkpoint.
+  void recordWrite(uint32_t var, const VarState& state);
+  /// A Name the reporting pass recorded, kept in the statement's checkpoint.
+  void recordFact(uint32_t var, TextRange range, Type type, bool definition);
+  void recordClean(uint32_t var);
+  void recordGuess(std::string_view name);
+  void recordDiagnostic(const Diagnostic& d);
+  // Comparing the state with the previous run's since the boundary where they were last equal.
+  void resetComparison();
+  void sizeComparison();
+  const VarState& previousState(uint32_t var) const;
+  void compareVar(uint32_t var);
+  /// Moves the previous run's state over old statement k's writes; false when it cannot be
+  /// compared (a variable this run does not have, a position inside the edit).
+  bool advancePrevious(const Checkpoints& old, size_t k, const EditMap& edit);
+  bool sameCommandState(const Checkpoints& old, size_t boundary, const EditMap& edit,
+                        bool reportedHere) const;
+  /// Where a variable's name lives after the run: this text, or the pool.
+  void settleNames();
 
   // --- walking -------------------------------------------------------------------------
   void block(const Node* block, size_t depth);
@@ -215,6 +273,26 @@ private:
   const Node* argumentOf_ = nullptr; // the command whose argument is being evaluated
   bool alive_ = true;
   bool reporting_ = true;
+
+  // --- checkpoints (incremental.cpp) ---------------------------------------------------------
+  std::shared_ptr<Checkpoints> out_; // being built, or null
+  bool inStatement_ = false;         // a top-level statement is being analysed or reused
+  bool checkpointsUsable_ = true;    // no budget ran out: the next analysis may reuse them
+  bool abandoned_ = false;
+  bool comparing_ = false;             // there is a previous run to compare the state with
+  mutable bool mentionsLines_ = false; // a message of this statement names a line
+  uint32_t statementNumber_ = 0;       // 1 + the index of the statement being analysed
+  std::vector<uint32_t> touchMark_;    // per variable: the statementNumber_ it was last used in
+  size_t statementSpellingStart_ = 0;
+  size_t statementStoreStart_ = 0;
+  std::vector<uint32_t> oldToNew_; // the previous run's variables to this run's
+  // Since the boundary where the states were last equal (epoch_): per variable, the previous
+  // run's state where it differs from the value at that boundary (shadow_), this run's value at
+  // that boundary before this run wrote it (saved_), and whether the two runs differ now.
+  uint32_t epoch_ = 1;
+  std::vector<uint32_t> shadowEpoch_, savedEpoch_, differsEpoch_;
+  std::vector<VarState> shadow_, saved_;
+  size_t differing_ = 0;
 };
 
 } // namespace rcl::sema

@@ -19,6 +19,7 @@ Diagnostic Analyzer::diagnostic(std::string_view code, TextRange range, std::str
 
 void Analyzer::keep(Diagnostic d) {
   if (reporting_) {
+    recordDiagnostic(d);
     kept_.add(std::move(d));
   }
 }
@@ -82,7 +83,8 @@ void Analyzer::readNamesOnErrorLines(const ParseResult& parsed) {
   }
 }
 
-SemanticModel Analyzer::run(const Node* program, const ParseResult* parsed) {
+SemanticModel Analyzer::run(const Node* program, const ParseResult* parsed,
+                            const PreviousAnalysis* previous) {
   if (!program) {
     return std::move(model_);
   }
@@ -109,7 +111,7 @@ SemanticModel Analyzer::run(const Node* program, const ParseResult* parsed) {
     return Walk::Into;
   });
   checkNesting(program, kept_);
-  block(program, 0);
+  topLevel(program, parsed, previous);
   if (warnings_) {
     for (size_t v = 0; v < model_.variables.size(); ++v) {
       const VariableInfo& info = model_.variables[v];
@@ -150,6 +152,7 @@ SemanticModel Analyzer::run(const Node* program, const ParseResult* parsed) {
     }
   }
   model_.nameTypes.seal();
+  settleNames();
   model_.diagnostics = kept_.take();
   model_.omitted = kept_.omitted();
   return std::move(model_);
@@ -191,6 +194,19 @@ SemanticModel analyse(const SourceText& source, const Node* program, const Comma
 
 SemanticModel analyse(const SourceText& source, const ParseResult& parsed,
                       const CommandTable& commands, bool warnings) {
+  return sema::Analyzer(source, commands, warnings).run(parsed.tree.root(), &parsed);
+}
+
+SemanticModel analyse(const SourceText& source, const ParseResult& parsed,
+                      const CommandTable& commands, bool warnings,
+                      const PreviousAnalysis* previous) {
+  if (previous != nullptr) {
+    sema::Analyzer incremental(source, commands, warnings);
+    SemanticModel model = incremental.run(parsed.tree.root(), &parsed, previous);
+    if (!incremental.abandoned()) {
+      return model;
+    }
+  }
   return sema::Analyzer(source, commands, warnings).run(parsed.tree.root(), &parsed);
 }
 

@@ -38,11 +38,16 @@
 #include "sema/types.h"
 #include "source/source_text.h"
 
+#include <memory>
 #include <string_view>
 #include <unordered_map>
 #include <vector>
 
 namespace rcl {
+
+namespace sema {
+struct Checkpoints;
+}
 
 struct VariableInfo {
   std::string_view name;
@@ -62,6 +67,7 @@ public:
 
   // For the analyser: add in any order, then seal() once.
   void add(const Node* name, Type type) { entries_.push_back({name->range.begin, type}); }
+  void add(uint32_t offset, Type type) { entries_.push_back({offset, type}); }
   void seal();
 
 private:
@@ -79,6 +85,19 @@ struct SemanticModel {
   DiagnosticCounts omitted;
   std::vector<VariableInfo> variables; // in order of first appearance
   NameTypes nameTypes;
+  /// The state at each top-level statement boundary and what each statement reported, for the
+  /// analysis of the next version (PreviousAnalysis); null when it cannot serve as one.
+  std::shared_ptr<const sema::Checkpoints> checkpoints;
+  /// How many top-level statements were taken over from the previous analysis, not analysed.
+  size_t reusedStatements = 0;
+};
+
+/// The analysis of the text before an edit, for an incremental analysis (the language server,
+/// on every keystroke): the compilation it belongs to must still be alive, and the new parse
+/// must have been given its parse (ParseResult::copied names the statements it copied).
+struct PreviousAnalysis {
+  const SemanticModel& model;
+  const SourceText& source; // the text it analysed
 };
 
 /// Most diagnostics one analysis keeps (as the parser keeps kMaxSyntaxDiagnostics).
@@ -96,5 +115,28 @@ SemanticModel analyse(const SourceText& source, const Node* program, const Comma
 /// use sits in a statement skipped for its own error is not "unused".
 SemanticModel analyse(const SourceText& source, const ParseResult& parsed,
                       const CommandTable& commands, bool warnings = true);
+/// The same, reusing what `previous` found for the top-level statements the edit did not touch.
+/// The result is exactly what the analysis above gives (tests/unit/sema/incremental_analysis_test
+/// checks it after thousands of random edits):
+/// - The state at each top-level statement boundary is kept (sema/checkpoints.h): every
+///   variable's definite/possible assignment, value and type, constant and last definition; what
+///   had run on every and on some path and one path that lacks each command; reachability. It is
+///   everything the analysis of a statement reads, besides the statement's own tree and lines
+///   and the whole-program facts below.
+/// - The statements are analysed in order. A statement the parser copied from the previous tree
+///   (ParseResult::copied), whose lines the edit left alone, is not analysed when the state before
+///   it equals the previous run's state before it (offsets moved by the edit): its writes to the
+///   state and everything it reported are taken over, moved by the edit (early cut-off: after the
+///   edited statements, the first equal state ends the analysis, and what follows is copied).
+///   When a message of it names a line ("the 'if' on line 5") and the edit added or removed
+///   lines, it is analysed again.
+/// - Whole-program facts are computed whole, and cheaply: the names assigned and read anywhere
+///   (one walk of the tree), nesting limits (a walk of the statements only) and the closing
+///   warnings (one pass over the variables). When the names assigned anywhere differ from the
+///   previous run's (M001 and the did-you-mean read them), or when a budget ran out (the
+///   diagnostic cap, the did-you-mean comparisons, the constant strings), it is a full analysis.
+SemanticModel analyse(const SourceText& source, const ParseResult& parsed,
+                      const CommandTable& commands, bool warnings,
+                      const PreviousAnalysis* previous);
 
 } // namespace rcl

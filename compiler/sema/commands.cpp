@@ -76,10 +76,10 @@ void Analyzer::command(const Node* c) {
                                             ", e.g. '" + example + "'";
       } else if (why.kind == MissingPath::Kind::FirstRun) {
         // The loop runs the prerequisite, but after this command: the first run lacks it.
+        mentionsLines_ = true;
         message = info.name + " needs '" + prerequisite + "' to run first, but on the first run " +
-                  "of the '" + (why.at->kind == NodeKind::For ? "for" : "while") +
-                  "' loop on line " + std::to_string(line(why.at->range.begin)) +
-                  " it has not run yet: it runs later in the loop";
+                  "of the '" + (why.isFor ? "for" : "while") + "' loop on line " +
+                  std::to_string(line(why.at)) + " it has not run yet: it runs later in the loop";
         hint = "move the '" + prerequisite + "' above this " + info.name + ", or run '" +
                prerequisite + "' before the loop";
       } else {

@@ -63,6 +63,7 @@ Value Analyzer::name(const Node* e) {
   if (reporting_) {
     model_.variables[var].uses.push_back(e->range);
     model_.nameTypes.add(e, state.must ? state.value.type : Type::unknown());
+    recordFact(var, e->range, state.must ? state.value.type : Type::unknown(), false);
   }
   if (state.must) {
     return state.value;
@@ -126,6 +127,8 @@ Diagnostic Analyzer::undeclared(const Node* e) {
   if (candidates.size() <= spellingBudget_) {
     spellingBudget_ -= candidates.size();
     guess = closestMatch(n, candidates);
+  } else {
+    checkpointsUsable_ = false; // the budget ran out: a reused statement could not tell
   }
   if (!guess && e == stringArgument_) {
     // grasp cup: the object's name without its quotes.
@@ -140,6 +143,7 @@ Diagnostic Analyzer::undeclared(const Node* e) {
   if (guess) {
     // The misspelling is a use of the variable it stands for: no "unused" warning there.
     readAnywhere_.insert(*assignedAnywhere_.find(*guess));
+    recordGuess(*guess);
   }
   Diagnostic d = diagnostic(codes::UndeclaredVariable, e->range,
                             "undeclared variable '" + n + "'" +

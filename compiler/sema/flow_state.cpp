@@ -7,13 +7,20 @@ uint32_t Analyzer::varId(std::string_view name) {
   // name is there already, which it is for nearly every use (14 556 malloc/free pairs per
   // 10k-line program, 5 % of the analysis).
   if (const auto it = ids_.find(name); it != ids_.end()) {
+    if (inStatement_) {
+      touch(it->second);
+    }
     return it->second;
   }
   const auto id = static_cast<uint32_t>(vars_.size());
   ids_.emplace(name, id);
   vars_.emplace_back();
   cleanlyDefined_.push_back(false);
+  touchMark_.push_back(0);
   model_.variables.push_back({name, {}, {}, Type::unknown()});
+  if (inStatement_) {
+    touch(id);
+  }
   return id;
 }
 
@@ -22,6 +29,8 @@ void Analyzer::set(uint32_t var, VarState state) {
   // the end: 120 bytes per top-level assignment, 120 MB for a million lines.
   if (openScopes_ > 0) {
     log_.emplace_back(var, vars_[var]);
+  } else if (inStatement_) {
+    recordWrite(var, state);
   }
   vars_[var] = std::move(state);
 }
@@ -58,34 +67,48 @@ void Analyzer::rollback(size_t base) {
   }
 }
 
+MissingPath MissingPath::of(const Node* s, Kind kind, uint32_t arm, const Node* loop) {
+  MissingPath path;
+  path.kind = kind;
+  path.at = s->range.begin;
+  path.loop = loop != nullptr ? loop->range.begin : kNone;
+  path.arm = arm;
+  path.isFor = s->kind == NodeKind::For;
+  path.manyConditions = s->children.size() > 2;
+  path.place = s->range.begin;
+  if (kind == Kind::Arm) {
+    path.isElse = s->hasElse() && 2 * arm + 1 == s->children.size();
+    if (path.isElse) {
+      path.place = s->children.back()->range.begin;
+    } else if (const Node* condition = s->child(2 * arm)) {
+      path.place = condition->range.begin;
+    }
+  }
+  return path;
+}
+
 std::string Analyzer::describe(const MissingPath& path) const {
   using Kind = MissingPath::Kind;
-  const Node* s = path.at;
-  if (s == nullptr || path.kind == Kind::None) {
+  if (path.at == kNone || path.kind == Kind::None) {
     return "";
   }
-  const std::string line = std::to_string(this->line(s->range.begin));
+  mentionsLines_ = true;
+  const std::string line = std::to_string(this->line(path.at));
   switch (path.kind) {
-  case Kind::Arm: {
-    const bool isElse = s->hasElse() && 2 * path.arm + 1 == s->children.size();
-    if (isElse) {
-      return "in the 'else' branch on line " +
-             std::to_string(this->line(s->children.back()->range.begin));
+  case Kind::Arm:
+    if (path.isElse) {
+      return "in the 'else' branch on line " + std::to_string(this->line(path.place));
     }
-    const Node* condition = s->child(2 * path.arm);
     return "when the '" + std::string(path.arm == 0 ? "if" : "elif") + "' branch on line " +
-           std::to_string(condition ? this->line(condition->range.begin)
-                                    : this->line(s->range.begin)) +
-           " is taken";
-  }
+           std::to_string(this->line(path.place)) + " is taken";
   case Kind::NoArm:
-    return s->children.size() > 2
+    return path.manyConditions
                ? "when none of the conditions of the 'if' on line " + line + " holds"
                : "when the condition of the 'if' on line " + line + " is false";
   case Kind::ZeroRuns:
   case Kind::FirstRun: // a use after the loop never sees FirstRun; inside it, message() says it
-    return "when the '" + std::string(s->kind == NodeKind::For ? "for" : "while") +
-           "' loop on line " + line + " runs zero times";
+    return "when the '" + std::string(path.isFor ? "for" : "while") + "' loop on line " + line +
+           " runs zero times";
   case Kind::Break:
     return "when the 'break' on line " + line + " leaves the loop";
   case Kind::None:
@@ -180,7 +203,7 @@ void Analyzer::joinInto(size_t base, const std::vector<Delta>& paths, const Comm
         }
         // Inside a loop's body "before the command on the first run" explains the head; on
         // the ways out of the loop the same path is its zero runs or a break.
-        if (why.kind == MissingPath::Kind::FirstRun && d->path.at != nullptr &&
+        if (why.kind == MissingPath::Kind::FirstRun && d->path.at != kNone &&
             (d->path.kind == MissingPath::Kind::ZeroRuns ||
              d->path.kind == MissingPath::Kind::Break) &&
             why.at == (d->path.kind == MissingPath::Kind::Break ? d->path.loop : d->path.at)) {

@@ -64,7 +64,8 @@ void Analyzer::statement(const Node* s, size_t depth) {
     (s->kind == NodeKind::Break ? loops_.back().breaks : loops_.back().continues)
         .push_back(capture(loops_.back().base));
     if (s->kind == NodeKind::Break) {
-      loops_.back().breaks.back().path = {s, loops_.back().node, 0, MissingPath::Kind::Break};
+      loops_.back().breaks.back().path =
+          MissingPath::of(s, MissingPath::Kind::Break, 0, loops_.back().node);
     }
     alive_ = false;
     return;
@@ -96,12 +97,14 @@ void Analyzer::assign(const Node* target, Value value, bool poisoned) {
   state.lastDefinition = target->range.begin;
   if (!state.value.poisoned) {
     cleanlyDefined_[var] = true; // a broken right side already has its diagnostic
+    recordClean(var);
   }
   if (reporting_) {
     VariableInfo& info = model_.variables[var];
     info.type = info.definitions.empty() ? state.value.type : join(info.type, state.value.type);
     info.definitions.push_back(target->range);
     model_.nameTypes.add(target, state.value.type);
+    recordFact(var, target->range, state.value.type, true);
   }
   set(var, std::move(state));
 }
@@ -121,7 +124,7 @@ void Analyzer::ifStatement(const Node* s, size_t depth) {
   for (size_t i = 0; i < arms; ++i) {
     block(s->children[2 * i + 1], depth + 1);
     paths.push_back(capture(base));
-    paths.back().path = {s, nullptr, static_cast<uint32_t>(i), MissingPath::Kind::Arm};
+    paths.back().path = MissingPath::of(s, MissingPath::Kind::Arm, static_cast<uint32_t>(i));
     rollback(base);
     ran_ = before;
     alive_ = true;
@@ -129,12 +132,13 @@ void Analyzer::ifStatement(const Node* s, size_t depth) {
   if (s->hasElse()) {
     block(s->children.back(), depth + 1);
     paths.push_back(capture(base));
-    paths.back().path = {s, nullptr, static_cast<uint32_t>(arms), MissingPath::Kind::Arm};
+    paths.back().path = MissingPath::of(s, MissingPath::Kind::Arm, static_cast<uint32_t>(arms));
     rollback(base);
     ran_ = before;
     alive_ = true;
   } else {
-    paths.push_back({{}, before, true, {s, nullptr, 0, MissingPath::Kind::NoArm}}); // no arm taken
+    paths.push_back(
+        {{}, before, true, MissingPath::of(s, MissingPath::Kind::NoArm)}); // no arm taken
   }
   --openScopes_;
   joinInto(base, paths, before);
@@ -209,7 +213,7 @@ void Analyzer::loop(const Node* s, size_t depth) {
     alive_ = true;
     // Zero runs; inside the body, the first run: what lacks a command before the loop lacks it
     // there until the body runs it.
-    paths.push_back({{}, before, true, {s, nullptr, 0, MissingPath::Kind::FirstRun}});
+    paths.push_back({{}, before, true, MissingPath::of(s, MissingPath::Kind::FirstRun)});
     joinInto(base, paths, before); // the loop head: before the loop, or after any pass of it
     alive_ = true;
     reporting_ = true;
@@ -229,7 +233,7 @@ void Analyzer::loop(const Node* s, size_t depth) {
   std::vector<Delta> exits;
   if (!endless) {
     // The condition is false (or the list is empty).
-    exits.push_back({{}, head, true, {s, nullptr, 0, MissingPath::Kind::ZeroRuns}});
+    exits.push_back({{}, head, true, MissingPath::of(s, MissingPath::Kind::ZeroRuns)});
   }
   for (Delta& d : done.breaks) {
     exits.push_back(std::move(d));

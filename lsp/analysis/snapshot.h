@@ -1,8 +1,9 @@
 #pragma once
 // One version of one document, compiled. A snapshot is immutable. A new version is compiled
-// given the snapshot before it: its parse reuses the top-level statements the edit did not
-// touch (Compilation's incremental constructor), and the result is exactly what compiling the
-// text from scratch gives, so there is no incremental state that could go stale.
+// given the snapshot before it: its parse and its analysis reuse the top-level statements the
+// edit did not touch (Compilation's incremental constructor; the analysis's state at each
+// top-level statement boundary is kept in the compilation, compiler/sema/checkpoints.h), and the
+// result is exactly what compiling the text from scratch gives, so nothing kept can go stale.
 
 #include "pipeline/compilation.h"
 
