@@ -17,6 +17,7 @@
 #include "sema/checkpoints.h"
 
 #include <algorithm>
+#include <cstring>
 
 namespace rcl::sema {
 
@@ -103,14 +104,28 @@ struct EditMap {
 namespace {
 
 EditMap editBetween(const SourceText& before, const SourceText& after) {
+  // Compared a block at a time (memcmp is vectorised): byte by byte this was a tenth of a
+  // keystroke's analysis at 10k lines.
+  constexpr size_t kBlock = 256;
   const std::string_view a = before.text();
   const std::string_view b = after.text();
   const size_t shorter = std::min(a.size(), b.size());
-  size_t prefix =
-      std::mismatch(a.begin(), a.begin() + static_cast<std::ptrdiff_t>(shorter), b.begin()).first -
-      a.begin();
+  size_t prefix = 0;
+  while (prefix + kBlock <= shorter &&
+         std::memcmp(a.data() + prefix, b.data() + prefix, kBlock) == 0) {
+    prefix += kBlock;
+  }
+  while (prefix < shorter && a[prefix] == b[prefix]) {
+    ++prefix;
+  }
+  const size_t most = shorter - prefix;
   size_t suffix = 0;
-  while (suffix < shorter - prefix && a[a.size() - 1 - suffix] == b[b.size() - 1 - suffix]) {
+  while (suffix + kBlock <= most &&
+         std::memcmp(a.data() + a.size() - suffix - kBlock, b.data() + b.size() - suffix - kBlock,
+                     kBlock) == 0) {
+    suffix += kBlock;
+  }
+  while (suffix < most && a[a.size() - 1 - suffix] == b[b.size() - 1 - suffix]) {
     ++suffix;
   }
   EditMap edit;
