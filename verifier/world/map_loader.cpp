@@ -38,24 +38,37 @@ public:
     colourChannels_ =
         info.hasAlpha() && metadata_.mode != MapMode::Trinary ? info.channels - 1 : info.channels;
     cells_.assign(static_cast<std::size_t>(info.width) * info.height, OccupancyGrid::kUnknown);
+    // A grey image without alpha (every Nav2 map): a cell is a function of one sample, so it
+    // is looked up, where converting each of a large map's million pixels was a tenth of a
+    // whole `rclc verify`. The table holds exactly what cellOf gives.
+    table_.clear();
+    if (info.channels == 1 && !info.hasAlpha() && info.maxValue <= 65535) {
+      table_.resize(static_cast<std::size_t>(info.maxValue) + 1);
+      for (std::size_t v = 0; v < table_.size(); ++v) {
+        table_[v] = cellOf(static_cast<int>(v), false);
+      }
+    }
   }
 
   void row(int row, std::span<const std::uint16_t> samples) override {
     const std::size_t gridRow = static_cast<std::size_t>(info_.height - 1 - row);
     std::int8_t* out = cells_.data() + gridRow * info_.width;
     const int channels = info_.channels;
+    if (!table_.empty()) {
+      for (int x = 0; x < info_.width; ++x) {
+        const std::uint16_t v = samples[x];
+        out[x] = v < table_.size() ? table_[v] : cellOf(v, false);
+      }
+      return;
+    }
     for (int x = 0; x < info_.width; ++x) {
       const std::uint16_t* pixel = samples.data() + static_cast<std::size_t>(x) * channels;
       int sum = 0;
       for (int k = 0; k < colourChannels_; ++k) {
         sum += pixel[k];
       }
-      double mean = sum / static_cast<double>(colourChannels_);
-      if (info_.maxValue != 255) {
-        mean = mean * 255.0 / info_.maxValue;
-      }
       const bool transparent = info_.hasAlpha() && pixel[channels - 1] == 0;
-      out[x] = pixelToCell(metadata_, mean, transparent);
+      out[x] = cellOf(sum, transparent);
     }
   }
 
@@ -65,7 +78,17 @@ public:
   }
 
 private:
+  // A pixel from the sum of its colour channels and whether it is transparent.
+  std::int8_t cellOf(int sum, bool transparent) const {
+    double mean = sum / static_cast<double>(colourChannels_);
+    if (info_.maxValue != 255) {
+      mean = mean * 255.0 / info_.maxValue;
+    }
+    return pixelToCell(metadata_, mean, transparent);
+  }
+
   const MapMetadata& metadata_;
+  std::vector<std::int8_t> table_; // by sample value, for one-channel images
   detail::ImageInfo info_;
   int colourChannels_ = 1;
   std::vector<std::int8_t> cells_;
