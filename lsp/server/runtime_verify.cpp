@@ -4,6 +4,7 @@
 #include "server/child_process.h"
 #include "server/uri.h"
 #include "server/world_objects.h"
+#include "support/trim.h"
 
 namespace rcl::lsp {
 
@@ -13,12 +14,9 @@ using Json = nlohmann::ordered_json;
 
 /// The last line of what the part wrote to standard error (its one-line problem), trimmed.
 std::string problemOf(const std::string& err) {
-  std::string text = err;
-  while (!text.empty() && (text.back() == '\n' || text.back() == '\r' || text.back() == ' ')) {
-    text.pop_back();
-  }
+  const std::string_view text = trimmed(err, "\n\r ");
   const size_t newline = text.rfind('\n');
-  return newline == std::string::npos ? text : text.substr(newline + 1);
+  return std::string(newline == std::string_view::npos ? text : text.substr(newline + 1));
 }
 
 std::vector<std::string> partCommandLine(const CommandContext& context,
