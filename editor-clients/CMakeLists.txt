@@ -18,17 +18,18 @@ find_program(RCL_BASH bash)
 
 # The .vsix: sources staged into the build directory, npm ci there (again only when the lock
 # changes), the TextMate grammar generated from grammar/, esbuild, vsce; it bundles this build's
-# rcl-lsp as server/rcl-lsp.
+# rcl-lsp as server/rcl-lsp, and the verifier's part it runs rcl.runtimeVerify in.
 set(RCL_VSCODE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/vscode)
 set(RCL_VSCODE_STAGE ${CMAKE_CURRENT_BINARY_DIR}/vscode)
 set(RCL_VSIX ${CMAKE_CURRENT_BINARY_DIR}/rcl.vsix)
 file(GLOB RCL_VSCODE_SOURCES CONFIGURE_DEPENDS ${RCL_VSCODE_DIR}/src/*.ts ${RCL_VSCODE_DIR}/snippets/*.json)
 set(RCL_VSIX_SERVER $<TARGET_FILE:rcl-lsp>)
-set(RCL_VSIX_SERVER_TARGET rcl-lsp)
+set(RCL_VSIX_PART $<TARGET_FILE:rclc-world>)
+set(RCL_VSIX_SERVER_TARGET rcl-lsp rclc-world)
 if(RCL_NPM AND RCL_NODE AND RCL_EDITORS_PYTHON)
   add_custom_command(
     OUTPUT ${RCL_VSIX}
-    COMMAND ${RCL_BASH} ${RCL_VSCODE_DIR}/scripts/build-vsix.sh ${RCL_VSCODE_STAGE} ${RCL_VSIX} ${RCL_VSIX_SERVER}
+    COMMAND ${RCL_BASH} ${RCL_VSCODE_DIR}/scripts/build-vsix.sh ${RCL_VSCODE_STAGE} ${RCL_VSIX} ${RCL_VSIX_SERVER} ${RCL_VSIX_PART}
     DEPENDS ${RCL_VSCODE_SOURCES} ${RCL_VSCODE_DIR}/package.json ${RCL_VSCODE_DIR}/package-lock.json
             ${RCL_VSCODE_DIR}/language-configuration.json ${RCL_VSCODE_DIR}/README.md
             ${RCL_VSCODE_DIR}/scripts/build-vsix.sh

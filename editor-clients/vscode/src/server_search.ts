@@ -46,12 +46,16 @@ export function searchServer(configured: string, extensionPath: string, searchPa
     };
   }
   const bundled = path.join(extensionPath, 'server', 'rcl-lsp');
-  if (fs.existsSync(bundled) && !isExecutable(bundled)) {
-    // A .vsix is a zip: an unpacker that drops the file mode leaves the server not executable.
-    try {
-      fs.chmodSync(bundled, 0o755);
-    } catch {
-      // reported below as not found
+  // The bundled server runs rcl.runtimeVerify in the verifier's part, bundled beside it.
+  const bundledPart = path.join(extensionPath, 'libexec', 'rcl', 'rclc-world');
+  for (const file of [bundled, bundledPart]) {
+    if (fs.existsSync(file) && !isExecutable(file)) {
+      // A .vsix is a zip: an unpacker that drops the file mode leaves a program not executable.
+      try {
+        fs.chmodSync(file, 0o755);
+      } catch {
+        // the server: reported below as not found; the part: named by rcl.runtimeVerify's error
+      }
     }
   }
   if (isExecutable(bundled)) {
