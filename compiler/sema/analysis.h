@@ -176,6 +176,8 @@ private:
 
   // --- walking -------------------------------------------------------------------------
   void block(const Node* block, size_t depth);
+  /// M102 on `s`, the first of a run of statements that can never run (one per run).
+  void reportUnreachable(const Node* s);
   void statement(const Node* s, size_t depth);
   void assign(const Node* target, Value value, bool poisoned);
   void command(const Node* c);

@@ -253,13 +253,7 @@ void Analyzer::freshStatement(const Node* s, bool& reportedHere) {
   if (!alive_) {
     // As block() does: one M102 per run of statements that can never run.
     if (!reportedHere && warnings_) {
-      Diagnostic d =
-          diagnostic(codes::UnreachableStatement, s->range,
-                     "this statement can never run: the code before it always leaves this block",
-                     "remove it, or move it before the 'break', 'continue' or endless loop",
-                     Severity::Warning);
-      d.unnecessary = true;
-      keep(std::move(d));
+      reportUnreachable(s);
     }
     reportedHere = true;
   } else {

@@ -4,6 +4,15 @@
 
 namespace rcl::sema {
 
+void Analyzer::reportUnreachable(const Node* s) {
+  Diagnostic d = diagnostic(
+      codes::UnreachableStatement, s->range,
+      "this statement can never run: the code before it always leaves this block",
+      "remove it, or move it before the 'break', 'continue' or endless loop", Severity::Warning);
+  d.unnecessary = true;
+  keep(std::move(d));
+}
+
 void Analyzer::block(const Node* b, size_t depth) {
   if (depth > static_cast<size_t>(kMaxBlockDepth)) {
     return; // checkNesting reported it (M009); nothing deeper is analysed
@@ -14,13 +23,7 @@ void Analyzer::block(const Node* b, size_t depth) {
   for (const Node* s : b->children) {
     if (!alive_) {
       if (!reportedHere && reporting_ && warnings_) {
-        Diagnostic d =
-            diagnostic(codes::UnreachableStatement, s->range,
-                       "this statement can never run: the code before it always leaves this block",
-                       "remove it, or move it before the 'break', 'continue' or endless loop",
-                       Severity::Warning);
-        d.unnecessary = true;
-        keep(std::move(d));
+        reportUnreachable(s);
       }
       reportedHere = true;
       continue;
